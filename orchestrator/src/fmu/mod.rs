@@ -2,22 +2,26 @@
 //!
 //! [`Fmu::open`] vets and extracts the archive within the [`Limits`] ([`FmuArchive`]), reads `fmiVersion` first
 //! (FMI 1.0 and unknown versions are refused naming the version), checks the description,
-//! loads the shared library and resolves its functions: all 34 FMI 2.0 CS functions
-//! ([`Library`]) or the FMI 3.0 CS functions the master calls ([`Library3`]).
-//! [`Fmu::instantiate_slave`] makes the matching [`Slave`]: an FMI 2.0 [`Instance`] or an
-//! FMI 3.0 [`Instance3`], each behind its version's state machine. The master and the SSP
-//! reader see an FMI 3.0 description through its FMI 2.0 view ([`fmi3::view`]), so FMI 2.0
-//! and 3.0 units mix in one system. All unsafe code of the crate lives in this module.
+//! loads the shared library and resolves its functions: all 34 FMI 2.0 CS functions or the
+//! FMI 3.0 CS functions the master calls ([`Library`]). [`Fmu::instantiate_slave`] makes the
+//! matching [`Slave`], an [`Instance`] behind the state machine.
+//!
+//! The core (library, instance, state guard, checks, saved states, the [`Slave`]) is
+//! written once over the [`Fmi`] trait; [`Fmi2`] and [`Fmi3`] say what differs, and each
+//! FMI type a version gets and sets is a [`Value`]. The master and the SSP reader see an
+//! FMI 3.0 description through its FMI 2.0 view ([`fmi3::view`]), so FMI 2.0 and 3.0 units
+//! mix in one system. All unsafe code of the crate lives in this module.
 
 mod archive;
 mod error;
-mod ffi;
+mod fmi2;
 pub mod fmi3;
 mod instance;
 mod library;
 mod limits;
 mod slave;
 mod unzip;
+mod version;
 
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
@@ -33,12 +37,14 @@ pub use archive::{
     is_alias, problems, read_description, read_fmi3_description,
 };
 pub use error::{FmuError, Status, StatusName, UnsafeReason};
-pub use fmi3::{Instance3, Library3};
-pub use instance::{FmuState, Instance, LogOptions, State};
+pub use fmi2::{Fmi2, Functions2, Keep2};
+pub use fmi3::{Fmi3, Functions3, Instance3, Keep3, Library3};
+pub use instance::{FmuState, Instance, Log, LogOptions, State};
 pub use library::Library;
 pub(crate) use limits::read_capped;
 pub use limits::{ByteSize, Limit, LimitExceeded, Limits, RATIO_GRACE};
 pub(crate) use unzip::extract_zip;
+pub use version::{Call, Fmi, Handle, HandleCall, Names, StateCalls, Value};
 
 /// An opened FMU: extracted files, checked description and loaded library, shared by all
 /// its instances (cheap to clone).
@@ -76,8 +82,8 @@ static OPEN: Mutex<Option<HashMap<FileKey, Weak<Inner>>>> = Mutex::new(None);
 /// The loaded binary, by FMI version.
 #[derive(Debug)]
 enum Loaded {
-    V2(Library),
-    V3(Library3),
+    V2(Library<Fmi2>),
+    V3(Library<Fmi3>),
 }
 
 impl Fmu {
@@ -98,7 +104,7 @@ impl Fmu {
         let archive = FmuArchive::open(path, options)?;
         let library = match archive.version() {
             FmiVersion::V2 => {
-                let library = Library::load(&archive.binary())?;
+                let library = Library::<Fmi2>::load(&archive.binary())?;
                 library.check_capabilities(path, archive.description())?;
                 Loaded::V2(library)
             }
@@ -144,21 +150,15 @@ impl Fmu {
     }
 
     /// The loaded FMI 2.0 library (`None` for an FMI 3.0 FMU).
-    pub fn library(&self) -> Option<&Library> {
+    pub fn library(&self) -> Option<&Library<Fmi2>> {
         match &self.inner.library {
             Loaded::V2(library) => Some(library),
             Loaded::V3(_) => None,
         }
     }
 
-    /// The FMI 2.0 library of an FMU that [`Fmu::instantiate`] checked to be FMI 2.0.
-    pub(crate) fn library2(&self) -> &Library {
-        self.library()
-            .expect("FMI 2.0 instances are only made of FMI 2.0 FMUs")
-    }
-
     /// The FMI 3.0 library of an FMU that [`Fmu::instantiate_slave`] checked to be FMI 3.0.
-    pub(crate) fn library3(&self) -> &Library3 {
+    pub(crate) fn library3(&self) -> &Library<Fmi3> {
         match &self.inner.library {
             Loaded::V3(library) => library,
             Loaded::V2(_) => unreachable!("FMI 3.0 instances are only made of FMI 3.0 FMUs"),
@@ -167,7 +167,7 @@ impl Fmu {
 
     /// A new FMI 2.0 co-simulation instance called `name`; an FMI 3.0 FMU is refused (use
     /// [`Fmu::instantiate_slave`]).
-    pub fn instantiate(&self, name: &str, options: LogOptions) -> Result<Instance, FmuError> {
+    pub fn instantiate(&self, name: &str, options: LogOptions) -> Result<Instance<Fmi2>, FmuError> {
         if self.version() != FmiVersion::V2 {
             return Err(FmuError::UnsupportedVersion {
                 path: self.path().to_owned(),
@@ -187,8 +187,8 @@ impl Fmu {
         options: LogOptions,
     ) -> Result<Box<dyn Slave>, FmuError> {
         Ok(match self.version() {
-            FmiVersion::V2 => Box::new(Instance::new(self.clone(), name, options)?),
-            FmiVersion::V3 => Box::new(Instance3::new(self.clone(), name, options)?),
+            FmiVersion::V2 => Box::new(Instance::<Fmi2>::new(self.clone(), name, options)?),
+            FmiVersion::V3 => Box::new(Instance::<Fmi3>::new(self.clone(), name, options)?),
         })
     }
 }

@@ -1,76 +1,93 @@
-//! The FMI 2.0 instance as a master's [`Slave`]: every call goes through the instance's
-//! state machine, states are [`FmuState`]s.
+//! An instance of either FMI version as a master's [`Slave`]: every call goes through the
+//! instance's state machine, states are [`FmuState`]s.
 
 use crate::slave::{Slave, SlaveState};
 
+use super::version::{Fmi, Value};
 use super::{FmuError, FmuState, Instance};
 
-impl Slave for Instance {
+impl<V: Fmi> Instance<V> {
+    fn saved<'s>(
+        &self,
+        function: &'static str,
+        state: &'s SlaveState,
+    ) -> Result<&'s FmuState, FmuError> {
+        state
+            .downcast_ref::<FmuState>()
+            .ok_or_else(|| FmuError::ForeignState {
+                instance: self.name().to_owned(),
+                function,
+            })
+    }
+}
+
+impl<V: Fmi> Slave for Instance<V>
+where
+    f64: Value<V>,
+    i32: Value<V>,
+    bool: Value<V>,
+{
     fn name(&self) -> &str {
         Instance::name(self)
     }
     fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Result<(), FmuError> {
-        Instance::setup_experiment(self, None, start, stop)
+        V::setup_experiment(self, start, stop)
     }
     fn enter_initialization_mode(&mut self) -> Result<(), FmuError> {
-        Instance::enter_initialization_mode(self)
+        V::enter_initialization_mode(self)
     }
     fn exit_initialization_mode(&mut self) -> Result<(), FmuError> {
         Instance::exit_initialization_mode(self)
     }
     fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), FmuError> {
-        Instance::set_real(self, vrs, values)
+        self.set(vrs, values)
     }
     fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), FmuError> {
-        Instance::get_real(self, vrs, values)
+        self.get(vrs, values)
     }
     fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<(), FmuError> {
-        Instance::set_integer(self, vrs, values)
+        self.set(vrs, values)
     }
     fn get_integer(&mut self, vrs: &[u32], values: &mut [i32]) -> Result<(), FmuError> {
-        Instance::get_integer(self, vrs, values)
+        self.get(vrs, values)
     }
     fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> Result<(), FmuError> {
-        Instance::set_boolean(self, vrs, values)
+        self.set(vrs, values)
     }
     fn get_boolean(&mut self, vrs: &[u32], values: &mut [bool]) -> Result<(), FmuError> {
-        Instance::get_boolean(self, vrs, values)
+        self.get(vrs, values)
+    }
+    fn set_string(&mut self, vrs: &[u32], values: &[String]) -> Result<(), FmuError> {
+        V::set_string(self, vrs, values)
+    }
+    fn get_string(&mut self, vrs: &[u32], values: &mut [String]) -> Result<(), FmuError> {
+        V::get_string(self, vrs, values)
     }
     fn do_step(&mut self, time: f64, step: f64) -> Result<(), FmuError> {
-        Instance::do_step(self, time, step)
+        V::do_step(self, time, step)
     }
     fn get_state(&mut self) -> Result<SlaveState, FmuError> {
         self.get_fmu_state().map(SlaveState::new)
     }
     fn set_state(&mut self, state: &SlaveState) -> Result<(), FmuError> {
-        let state = state
-            .downcast_ref::<FmuState>()
-            .ok_or_else(|| FmuError::ForeignState {
-                instance: self.name().to_owned(),
-                function: "fmi2SetFMUstate",
-            })?;
+        let state = self.saved(V::NAMES.states[1], state)?;
         self.set_fmu_state(state)
     }
     fn free_state(&mut self, state: SlaveState) -> Result<(), FmuError> {
+        let function = V::NAMES.states[2];
         let state = state
             .downcast::<FmuState>()
             .map_err(|_| FmuError::ForeignState {
                 instance: self.name().to_owned(),
-                function: "fmi2FreeFMUstate",
+                function,
             })?;
         self.free_fmu_state(state)
     }
     fn terminate(&mut self) -> Result<(), FmuError> {
         Instance::terminate(self)
     }
-    fn set_string(&mut self, vrs: &[u32], values: &[String]) -> Result<(), FmuError> {
-        Instance::set_string(self, vrs, values)
-    }
-    fn get_string(&mut self, vrs: &[u32], values: &mut [String]) -> Result<(), FmuError> {
-        Instance::get_string(self, vrs, values)
-    }
     fn stop_requested(&mut self) -> bool {
-        Instance::stop_requested(self)
+        V::stop_requested(self)
     }
     fn set_real_input_derivatives(
         &mut self,
@@ -78,7 +95,7 @@ impl Slave for Instance {
         orders: &[i32],
         values: &[f64],
     ) -> Result<(), FmuError> {
-        Instance::set_real_input_derivatives(self, vrs, orders, values)
+        V::set_real_input_derivatives(self, vrs, orders, values)
     }
     fn get_real_output_derivatives(
         &mut self,
@@ -86,6 +103,6 @@ impl Slave for Instance {
         orders: &[i32],
         values: &mut [f64],
     ) -> Result<(), FmuError> {
-        Instance::get_real_output_derivatives(self, vrs, orders, values)
+        V::get_real_output_derivatives(self, vrs, orders, values)
     }
 }

@@ -130,6 +130,7 @@ fn units_without_the_capability_are_held_and_named_once() {
 fn packaged_units_answer_derivative_calls_and_refuse_bad_ones() {
     use crate::support::packaged_fmu;
     use orchestrator::fmu::{CheckOptions, Fmu, LogOptions};
+    use orchestrator::slave::Slave;
     let open = |name: &str| Fmu::open(&packaged_fmu(name), CheckOptions::default()).unwrap();
     let started = |fmu: &Fmu| {
         let mut instance = fmu.instantiate("unit", LogOptions::default()).unwrap();

@@ -1,6 +1,7 @@
 //! FMU import: bad archives are refused with a message naming the fault; a good FMU runs.
 
 use orchestrator::fmu::{CheckOptions, Fmu, FmuError, LogOptions, State, Status};
+use orchestrator::slave::Slave;
 
 use crate::support::{description_of, description_xml, packaged_fmu, write_zip};
 

@@ -26,7 +26,6 @@ pub(crate) use fmi2_sys::functions::{
 };
 pub(crate) use fmi2_sys::{
     fmi2Boolean as Boolean, fmi2CallbackFunctions as CallbackFunctions,
-    fmi2CoSimulation as CO_SIMULATION, fmi2Component as Component, fmi2FMUstate as FmuStatePtr,
-    fmi2LastSuccessfulTime as LAST_SUCCESSFUL_TIME, fmi2Status as Status,
+    fmi2CoSimulation as CO_SIMULATION, fmi2LastSuccessfulTime as LAST_SUCCESSFUL_TIME,
     fmi2Terminated as TERMINATED,
 };

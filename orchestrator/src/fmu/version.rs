@@ -1,0 +1,176 @@
+//! The seam between the import core and an FMI version: the [`Fmi`] trait.
+//!
+//! The core ([`Instance`], [`Library`]) is written once: the state guard, the argument and
+//! length checks, the status check that names the file, function, status and last message,
+//! saved states and their ownership, freeing on drop. A version says how its binary is
+//! resolved and checked, how an instance is made, and writes the calls whose arguments or
+//! outcome differ (setting up the experiment, stepping) on the core's door
+//! ([`Instance::call`]). Get and set are typed: one [`Value`] implementation per FMI type
+//! and version, so a new type (FMI 3.0's `Float32`, `String`, `Binary`, arrays) is one more
+//! implementation, not another instance.
+
+use std::ffi::{c_int, c_void};
+use std::path::Path;
+use std::sync::Arc;
+
+use super::{FmiVersion, Fmu, FmuError, Instance, Library, Log, LogOptions};
+
+/// An instance handle as both versions define it (`fmi2Component`, `fmi3Instance`).
+pub type Handle = *mut c_void;
+
+/// A call that takes only the instance (`fmi2Terminate`, `fmi3ExitInitializationMode` …).
+pub type HandleCall = unsafe extern "C" fn(Handle) -> c_int;
+
+/// The three FMU-state functions, of the same C shape in both versions; `None` where the
+/// binary does not export them (FMI 2.0 makes them optional).
+#[derive(Debug, Clone, Copy)]
+pub struct StateCalls {
+    /// `fmi2GetFMUstate`, `fmi3GetFMUState`.
+    pub(crate) get: Option<unsafe extern "C" fn(Handle, *mut Handle) -> c_int>,
+    /// `fmi2SetFMUstate`, `fmi3SetFMUState`.
+    pub(crate) set: Option<unsafe extern "C" fn(Handle, Handle) -> c_int>,
+    /// `fmi2FreeFMUstate`, `fmi3FreeFMUState`.
+    pub(crate) free: Option<unsafe extern "C" fn(Handle, *mut Handle) -> c_int>,
+}
+
+/// The C names of the calls the core makes for every version.
+#[derive(Debug, Clone, Copy)]
+pub struct Names {
+    /// The instantiation function.
+    pub instantiate: &'static str,
+    /// Switching on debug logging.
+    pub set_debug_logging: &'static str,
+    /// Leaving initialization mode.
+    pub exit_initialization_mode: &'static str,
+    /// Ending the simulation.
+    pub terminate: &'static str,
+    /// Saving, restoring and freeing a state.
+    pub states: [&'static str; 3],
+}
+
+/// What differs between FMI 2.0 and FMI 3.0 for the import core; implemented by [`Fmi2`]
+/// and [`Fmi3`](super::Fmi3).
+///
+/// [`Fmi2`]: super::Fmi2
+pub trait Fmi: Sized + Send + Sync + 'static {
+    /// The version.
+    const VERSION: FmiVersion;
+    /// The C names of the shared calls.
+    const NAMES: Names;
+    /// The resolved function table.
+    type Functions: Send + Sync;
+    /// The C Boolean (`fmi2Boolean` is an `int`, `fmi3Boolean` a byte).
+    type Boolean: Copy + Default + Send;
+    /// What the FMU may point into until it is freed (callbacks, strings) and the
+    /// version's own per-instance data.
+    type Keep;
+
+    /// Resolve the function table of a loaded binary and check its version.
+    fn resolve(library: &libloading::Library, path: &Path) -> Result<Self::Functions, FmuError>;
+    /// The FMU's library of this version (the caller checked the version).
+    fn library(fmu: &Fmu) -> &Library<Self>;
+    /// Make an instance called `name`, its log messages going to `log`.
+    fn instantiate(
+        fmu: &Fmu,
+        name: &str,
+        options: LogOptions,
+        log: &Arc<Log>,
+    ) -> Result<(Handle, Self::Keep), FmuError>;
+    /// Switch on all debug log categories.
+    ///
+    /// # Safety
+    /// `handle` must be a live instance of a binary whose table is `functions`.
+    unsafe fn set_debug_logging(functions: &Self::Functions, handle: Handle) -> c_int;
+    /// The free function.
+    fn free_instance(functions: &Self::Functions) -> unsafe extern "C" fn(Handle);
+    /// Leaving initialization mode and terminating.
+    fn handle_calls(functions: &Self::Functions) -> [HandleCall; 2];
+    /// The FMU-state functions.
+    fn state_calls(functions: &Self::Functions) -> StateCalls;
+
+    /// Record the experiment's start and stop time (before initialization).
+    fn setup_experiment(
+        instance: &mut Instance<Self>,
+        start: f64,
+        stop: Option<f64>,
+    ) -> Result<(), FmuError>;
+    /// Enter initialization mode.
+    fn enter_initialization_mode(instance: &mut Instance<Self>) -> Result<(), FmuError>;
+    /// One communication step from `time` over `step`.
+    fn do_step(instance: &mut Instance<Self>, time: f64, step: f64) -> Result<(), FmuError>;
+    /// After a refused step: did the FMU ask to end the simulation?
+    fn stop_requested(instance: &mut Instance<Self>) -> bool {
+        let _ = instance;
+        false
+    }
+    /// Set String variables (only versions whose strings the core has).
+    fn set_string(
+        instance: &mut Instance<Self>,
+        vrs: &[u32],
+        values: &[String],
+    ) -> Result<(), FmuError> {
+        let _ = (vrs, values);
+        Err(instance.not_implemented("fmi2SetString"))
+    }
+    /// Read String variables (only versions whose strings the core has).
+    fn get_string(
+        instance: &mut Instance<Self>,
+        vrs: &[u32],
+        values: &mut [String],
+    ) -> Result<(), FmuError> {
+        let _ = (vrs, values);
+        Err(instance.not_implemented("fmi2GetString"))
+    }
+    /// Time derivatives of Real inputs (only versions and FMUs that have them).
+    fn set_real_input_derivatives(
+        instance: &mut Instance<Self>,
+        vrs: &[u32],
+        orders: &[i32],
+        values: &[f64],
+    ) -> Result<(), FmuError> {
+        let _ = (vrs, orders, values);
+        Err(instance.not_implemented("fmi2SetRealInputDerivatives"))
+    }
+    /// Time derivatives of Real outputs (only versions and FMUs that have them).
+    fn get_real_output_derivatives(
+        instance: &mut Instance<Self>,
+        vrs: &[u32],
+        orders: &[i32],
+        values: &mut [f64],
+    ) -> Result<(), FmuError> {
+        let _ = (vrs, orders, values);
+        Err(instance.not_implemented("fmi2GetRealOutputDerivatives"))
+    }
+}
+
+/// What a typed call receives: the function table, the live handle and the scratch buffer
+/// for C Booleans.
+pub struct Call<'a, V: Fmi> {
+    /// The function table.
+    pub(crate) functions: &'a V::Functions,
+    /// The live instance.
+    pub(crate) handle: Handle,
+    /// Reused between calls, so a Boolean batch allocates once.
+    pub(crate) booleans: &'a mut Vec<V::Boolean>,
+}
+
+/// A Rust value type that version `V` gets and sets by value reference (`f64` is
+/// `fmi2Real` and `fmi3Float64` …). The core checks the state and the lengths; an
+/// implementation makes the one C call and converts.
+pub trait Value<V: Fmi>: Sized {
+    /// The C name of the set function.
+    const SET: &'static str;
+    /// The C name of the get function.
+    const GET: &'static str;
+    /// Set `values` of `vrs`.
+    ///
+    /// # Safety
+    /// `call.handle` must be a live instance in a state that allows the call; `vrs` and
+    /// `values` have the lengths the core checked.
+    unsafe fn set(call: Call<'_, V>, vrs: &[u32], values: &[Self]) -> c_int;
+    /// Read `vrs` into `values`; converts only on success.
+    ///
+    /// # Safety
+    /// As for [`Value::set`].
+    unsafe fn get(call: Call<'_, V>, vrs: &[u32], values: &mut [Self]) -> c_int;
+}

@@ -119,6 +119,24 @@ pub trait Abi: Sized + 'static {
     unsafe fn read_str<'a>(ptr: *const c_char) -> Option<Cow<'a, str>>;
 }
 
+/// One exported C function of either version: its standard name, its signature, and a
+/// body run inside [`boundary::panic_boundary`] as an `unsafe` block (the caller's contract
+/// of that function), so no shim can forget the boundary or the name.
+#[doc(hidden)]
+#[macro_export]
+macro_rules! shim {
+    ($c_name:literal fn $name:ident($($arg:ident: $ty:ty),* $(,)?) $(-> $ret:ty)? { $($body:tt)* }) => {
+        #[unsafe(export_name = $c_name)]
+        #[allow(clippy::too_many_arguments)]
+        pub unsafe extern "C" fn $name($($arg: $ty),*) $(-> $ret)? {
+            $crate::boundary::panic_boundary(|| {
+                // SAFETY: the caller upholds the FMI contract of this function.
+                unsafe { $($body)* }
+            })
+        }
+    };
+}
+
 /// Check at compile time that a version's C status constants (OK, warning, discard, error,
 /// fatal) are the core's [`Status`] codes, so `Status::code` is that version's status.
 #[macro_export]

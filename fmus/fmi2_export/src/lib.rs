@@ -62,6 +62,7 @@ macro_rules! export_fmi2 {
         pub mod fmi2_functions {
             use super::model_info;
             use $crate::api;
+            use $crate::export_core::shim;
             use $crate::ffi::*;
             type M = super::Fmi2ExportedModel;
 
@@ -73,370 +74,123 @@ macro_rules! export_fmi2 {
             pub extern "C" fn get_version() -> fmi2String {
                 $crate::boundary::panic_boundary(|| api::get_version())
             }
-            #[unsafe(export_name = "fmi2SetDebugLogging")]
-            pub unsafe extern "C" fn set_debug_logging(
-                c: fmi2Component,
-                on: fmi2Boolean,
-                n: usize,
-                cats: *const fmi2String,
-            ) -> fmi2Status {
-                $crate::boundary::panic_boundary(|| {
-                    // SAFETY: the caller upholds the FMI 2.0 contract of this function.
-                    unsafe { api::set_debug_logging::<M>(c, on, n, cats) }
-                })
-            }
-            #[unsafe(export_name = "fmi2Instantiate")]
-            pub unsafe extern "C" fn instantiate(
-                name: fmi2String,
-                kind: fmi2Type,
-                guid: fmi2String,
-                resources: fmi2String,
-                functions: *const fmi2CallbackFunctions,
-                visible: fmi2Boolean,
+            shim!("fmi2SetDebugLogging" fn set_debug_logging(
+                c: fmi2Component, on: fmi2Boolean, n: usize, cats: *const fmi2String,
+            ) -> fmi2Status { api::set_debug_logging::<M>(c, on, n, cats) });
+            shim!("fmi2Instantiate" fn instantiate(
+                name: fmi2String, kind: fmi2Type, guid: fmi2String, resources: fmi2String,
+                functions: *const fmi2CallbackFunctions, visible: fmi2Boolean,
                 logging_on: fmi2Boolean,
             ) -> fmi2Component {
-                $crate::boundary::panic_boundary(|| {
-                    // SAFETY: the caller upholds the FMI 2.0 contract of this function.
-                    unsafe {
-                        api::instantiate::<M>(
-                            model_info, name, kind, guid, resources, functions, visible, logging_on,
-                        )
-                    }
-                })
-            }
-            #[unsafe(export_name = "fmi2FreeInstance")]
-            pub unsafe extern "C" fn free_instance(c: fmi2Component) {
-                $crate::boundary::panic_boundary(|| {
-                    // SAFETY: the caller upholds the FMI 2.0 contract of this function.
-                    unsafe { api::free_instance::<M>(c) }
-                })
-            }
-            #[unsafe(export_name = "fmi2SetupExperiment")]
-            pub unsafe extern "C" fn setup_experiment(
-                c: fmi2Component,
-                tol_defined: fmi2Boolean,
-                tol: fmi2Real,
-                start: fmi2Real,
-                stop_defined: fmi2Boolean,
-                stop: fmi2Real,
+                api::instantiate::<M>(
+                    model_info, name, kind, guid, resources, functions, visible, logging_on,
+                )
+            });
+            shim!("fmi2FreeInstance" fn free_instance(c: fmi2Component) {
+                api::free_instance::<M>(c)
+            });
+            shim!("fmi2SetupExperiment" fn setup_experiment(
+                c: fmi2Component, tol_defined: fmi2Boolean, tol: fmi2Real, start: fmi2Real,
+                stop_defined: fmi2Boolean, stop: fmi2Real,
             ) -> fmi2Status {
-                $crate::boundary::panic_boundary(|| {
-                    // SAFETY: the caller upholds the FMI 2.0 contract of this function.
-                    unsafe {
-                        api::setup_experiment::<M>(c, tol_defined, tol, start, stop_defined, stop)
-                    }
-                })
-            }
-            #[unsafe(export_name = "fmi2EnterInitializationMode")]
-            pub unsafe extern "C" fn enter_initialization_mode(c: fmi2Component) -> fmi2Status {
-                $crate::boundary::panic_boundary(|| {
-                    // SAFETY: the caller upholds the FMI 2.0 contract of this function.
-                    unsafe { api::enter_initialization_mode::<M>(c) }
-                })
-            }
-            #[unsafe(export_name = "fmi2ExitInitializationMode")]
-            pub unsafe extern "C" fn exit_initialization_mode(c: fmi2Component) -> fmi2Status {
-                $crate::boundary::panic_boundary(|| {
-                    // SAFETY: the caller upholds the FMI 2.0 contract of this function.
-                    unsafe { api::exit_initialization_mode::<M>(c) }
-                })
-            }
-            #[unsafe(export_name = "fmi2Terminate")]
-            pub unsafe extern "C" fn terminate(c: fmi2Component) -> fmi2Status {
-                $crate::boundary::panic_boundary(|| {
-                    // SAFETY: the caller upholds the FMI 2.0 contract of this function.
-                    unsafe { api::terminate::<M>(c) }
-                })
-            }
-            #[unsafe(export_name = "fmi2Reset")]
-            pub unsafe extern "C" fn reset(c: fmi2Component) -> fmi2Status {
-                $crate::boundary::panic_boundary(|| {
-                    // SAFETY: the caller upholds the FMI 2.0 contract of this function.
-                    unsafe { api::reset::<M>(c) }
-                })
-            }
-            #[unsafe(export_name = "fmi2GetReal")]
-            pub unsafe extern "C" fn get_real(
+                api::setup_experiment::<M>(c, tol_defined, tol, start, stop_defined, stop)
+            });
+            shim!("fmi2EnterInitializationMode" fn enter_initialization_mode(
                 c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                n: usize,
-                v: *mut fmi2Real,
-            ) -> fmi2Status {
-                $crate::boundary::panic_boundary(|| {
-                    // SAFETY: the caller upholds the FMI 2.0 contract of this function.
-                    unsafe { api::get_real::<M>(c, vr, n, v) }
-                })
-            }
-            #[unsafe(export_name = "fmi2GetInteger")]
-            pub unsafe extern "C" fn get_integer(
+            ) -> fmi2Status { api::enter_initialization_mode::<M>(c) });
+            shim!("fmi2ExitInitializationMode" fn exit_initialization_mode(
                 c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                n: usize,
-                v: *mut fmi2Integer,
-            ) -> fmi2Status {
-                $crate::boundary::panic_boundary(|| {
-                    // SAFETY: the caller upholds the FMI 2.0 contract of this function.
-                    unsafe { api::get_integer::<M>(c, vr, n, v) }
-                })
-            }
-            #[unsafe(export_name = "fmi2GetBoolean")]
-            pub unsafe extern "C" fn get_boolean(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                n: usize,
-                v: *mut fmi2Boolean,
-            ) -> fmi2Status {
-                $crate::boundary::panic_boundary(|| {
-                    // SAFETY: the caller upholds the FMI 2.0 contract of this function.
-                    unsafe { api::get_boolean::<M>(c, vr, n, v) }
-                })
-            }
-            #[unsafe(export_name = "fmi2GetString")]
-            pub unsafe extern "C" fn get_string(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                n: usize,
-                v: *mut fmi2String,
-            ) -> fmi2Status {
-                $crate::boundary::panic_boundary(|| {
-                    // SAFETY: the caller upholds the FMI 2.0 contract of this function.
-                    unsafe { api::get_string::<M>(c, vr, n, v) }
-                })
-            }
-            #[unsafe(export_name = "fmi2SetReal")]
-            pub unsafe extern "C" fn set_real(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                n: usize,
-                v: *const fmi2Real,
-            ) -> fmi2Status {
-                $crate::boundary::panic_boundary(|| {
-                    // SAFETY: the caller upholds the FMI 2.0 contract of this function.
-                    unsafe { api::set_real::<M>(c, vr, n, v) }
-                })
-            }
-            #[unsafe(export_name = "fmi2SetInteger")]
-            pub unsafe extern "C" fn set_integer(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                n: usize,
+            ) -> fmi2Status { api::exit_initialization_mode::<M>(c) });
+            shim!("fmi2Terminate" fn terminate(c: fmi2Component) -> fmi2Status {
+                api::terminate::<M>(c)
+            });
+            shim!("fmi2Reset" fn reset(c: fmi2Component) -> fmi2Status { api::reset::<M>(c) });
+
+            shim!("fmi2GetReal" fn get_real(
+                c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *mut fmi2Real,
+            ) -> fmi2Status { api::get_real::<M>(c, vr, n, v) });
+            shim!("fmi2GetInteger" fn get_integer(
+                c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *mut fmi2Integer,
+            ) -> fmi2Status { api::get_integer::<M>(c, vr, n, v) });
+            shim!("fmi2GetBoolean" fn get_boolean(
+                c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *mut fmi2Boolean,
+            ) -> fmi2Status { api::get_boolean::<M>(c, vr, n, v) });
+            shim!("fmi2GetString" fn get_string(
+                c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *mut fmi2String,
+            ) -> fmi2Status { api::get_string::<M>(c, vr, n, v) });
+            shim!("fmi2SetReal" fn set_real(
+                c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *const fmi2Real,
+            ) -> fmi2Status { api::set_real::<M>(c, vr, n, v) });
+            shim!("fmi2SetInteger" fn set_integer(
+                c: fmi2Component, vr: *const fmi2ValueReference, n: usize,
                 v: *const fmi2Integer,
-            ) -> fmi2Status {
-                $crate::boundary::panic_boundary(|| {
-                    // SAFETY: the caller upholds the FMI 2.0 contract of this function.
-                    unsafe { api::set_integer::<M>(c, vr, n, v) }
-                })
-            }
-            #[unsafe(export_name = "fmi2SetBoolean")]
-            pub unsafe extern "C" fn set_boolean(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                n: usize,
+            ) -> fmi2Status { api::set_integer::<M>(c, vr, n, v) });
+            shim!("fmi2SetBoolean" fn set_boolean(
+                c: fmi2Component, vr: *const fmi2ValueReference, n: usize,
                 v: *const fmi2Boolean,
+            ) -> fmi2Status { api::set_boolean::<M>(c, vr, n, v) });
+            shim!("fmi2SetString" fn set_string(
+                c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *const fmi2String,
+            ) -> fmi2Status { api::set_string::<M>(c, vr, n, v) });
+
+            shim!("fmi2GetFMUstate" fn get_fmu_state(
+                c: fmi2Component, s: *mut fmi2FMUstate,
+            ) -> fmi2Status { api::get_fmu_state::<M>(c, s) });
+            shim!("fmi2SetFMUstate" fn set_fmu_state(
+                c: fmi2Component, s: fmi2FMUstate,
+            ) -> fmi2Status { api::set_fmu_state::<M>(c, s) });
+            shim!("fmi2FreeFMUstate" fn free_fmu_state(
+                c: fmi2Component, s: *mut fmi2FMUstate,
+            ) -> fmi2Status { api::free_fmu_state::<M>(c, s) });
+            shim!("fmi2SerializedFMUstateSize" fn serialized_fmu_state_size(
+                c: fmi2Component, s: fmi2FMUstate, size: *mut usize,
+            ) -> fmi2Status { api::serialized_fmu_state_size::<M>(c, s, size) });
+            shim!("fmi2SerializeFMUstate" fn serialize_fmu_state(
+                c: fmi2Component, s: fmi2FMUstate, bytes: *mut fmi2Byte, size: usize,
+            ) -> fmi2Status { api::serialize_fmu_state::<M>(c, s, bytes, size) });
+            shim!("fmi2DeSerializeFMUstate" fn deserialize_fmu_state(
+                c: fmi2Component, bytes: *const fmi2Byte, size: usize, s: *mut fmi2FMUstate,
+            ) -> fmi2Status { api::deserialize_fmu_state::<M>(c, bytes, size, s) });
+
+            shim!("fmi2GetDirectionalDerivative" fn get_directional_derivative(
+                c: fmi2Component, _unknowns: *const fmi2ValueReference, _n_unknown: usize,
+                _knowns: *const fmi2ValueReference, _n_known: usize,
+                _dv_known: *const fmi2Real, _dv_unknown: *mut fmi2Real,
+            ) -> fmi2Status { api::get_directional_derivative::<M>(c) });
+            shim!("fmi2SetRealInputDerivatives" fn set_real_input_derivatives(
+                c: fmi2Component, vr: *const fmi2ValueReference, n: usize,
+                order: *const fmi2Integer, value: *const fmi2Real,
             ) -> fmi2Status {
-                $crate::boundary::panic_boundary(|| {
-                    // SAFETY: the caller upholds the FMI 2.0 contract of this function.
-                    unsafe { api::set_boolean::<M>(c, vr, n, v) }
-                })
-            }
-            #[unsafe(export_name = "fmi2SetString")]
-            pub unsafe extern "C" fn set_string(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                n: usize,
-                v: *const fmi2String,
+                $crate::derivatives::set_real_input_derivatives::<M>(c, vr, n, order, value)
+            });
+            shim!("fmi2GetRealOutputDerivatives" fn get_real_output_derivatives(
+                c: fmi2Component, vr: *const fmi2ValueReference, n: usize,
+                order: *const fmi2Integer, value: *mut fmi2Real,
             ) -> fmi2Status {
-                $crate::boundary::panic_boundary(|| {
-                    // SAFETY: the caller upholds the FMI 2.0 contract of this function.
-                    unsafe { api::set_string::<M>(c, vr, n, v) }
-                })
-            }
-            #[unsafe(export_name = "fmi2GetFMUstate")]
-            pub unsafe extern "C" fn get_fmu_state(
-                c: fmi2Component,
-                s: *mut fmi2FMUstate,
-            ) -> fmi2Status {
-                $crate::boundary::panic_boundary(|| {
-                    // SAFETY: the caller upholds the FMI 2.0 contract of this function.
-                    unsafe { api::get_fmu_state::<M>(c, s) }
-                })
-            }
-            #[unsafe(export_name = "fmi2SetFMUstate")]
-            pub unsafe extern "C" fn set_fmu_state(
-                c: fmi2Component,
-                s: fmi2FMUstate,
-            ) -> fmi2Status {
-                $crate::boundary::panic_boundary(|| {
-                    // SAFETY: the caller upholds the FMI 2.0 contract of this function.
-                    unsafe { api::set_fmu_state::<M>(c, s) }
-                })
-            }
-            #[unsafe(export_name = "fmi2FreeFMUstate")]
-            pub unsafe extern "C" fn free_fmu_state(
-                c: fmi2Component,
-                s: *mut fmi2FMUstate,
-            ) -> fmi2Status {
-                $crate::boundary::panic_boundary(|| {
-                    // SAFETY: the caller upholds the FMI 2.0 contract of this function.
-                    unsafe { api::free_fmu_state::<M>(c, s) }
-                })
-            }
-            #[unsafe(export_name = "fmi2SerializedFMUstateSize")]
-            pub unsafe extern "C" fn serialized_fmu_state_size(
-                c: fmi2Component,
-                s: fmi2FMUstate,
-                size: *mut usize,
-            ) -> fmi2Status {
-                $crate::boundary::panic_boundary(|| {
-                    // SAFETY: the caller upholds the FMI 2.0 contract of this function.
-                    unsafe { api::serialized_fmu_state_size::<M>(c, s, size) }
-                })
-            }
-            #[unsafe(export_name = "fmi2SerializeFMUstate")]
-            pub unsafe extern "C" fn serialize_fmu_state(
-                c: fmi2Component,
-                s: fmi2FMUstate,
-                bytes: *mut fmi2Byte,
-                size: usize,
-            ) -> fmi2Status {
-                $crate::boundary::panic_boundary(|| {
-                    // SAFETY: the caller upholds the FMI 2.0 contract of this function.
-                    unsafe { api::serialize_fmu_state::<M>(c, s, bytes, size) }
-                })
-            }
-            #[unsafe(export_name = "fmi2DeSerializeFMUstate")]
-            pub unsafe extern "C" fn deserialize_fmu_state(
-                c: fmi2Component,
-                bytes: *const fmi2Byte,
-                size: usize,
-                s: *mut fmi2FMUstate,
-            ) -> fmi2Status {
-                $crate::boundary::panic_boundary(|| {
-                    // SAFETY: the caller upholds the FMI 2.0 contract of this function.
-                    unsafe { api::deserialize_fmu_state::<M>(c, bytes, size, s) }
-                })
-            }
-            #[unsafe(export_name = "fmi2GetDirectionalDerivative")]
-            pub unsafe extern "C" fn get_directional_derivative(
-                c: fmi2Component,
-                _unknowns: *const fmi2ValueReference,
-                _n_unknown: usize,
-                _knowns: *const fmi2ValueReference,
-                _n_known: usize,
-                _dv_known: *const fmi2Real,
-                _dv_unknown: *mut fmi2Real,
-            ) -> fmi2Status {
-                $crate::boundary::panic_boundary(|| {
-                    // SAFETY: the caller upholds the FMI 2.0 contract of this function.
-                    unsafe { api::get_directional_derivative::<M>(c) }
-                })
-            }
-            #[unsafe(export_name = "fmi2SetRealInputDerivatives")]
-            pub unsafe extern "C" fn set_real_input_derivatives(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                n: usize,
-                order: *const fmi2Integer,
-                value: *const fmi2Real,
-            ) -> fmi2Status {
-                $crate::boundary::panic_boundary(|| {
-                    // SAFETY: the caller upholds the FMI 2.0 contract of this function.
-                    unsafe {
-                        $crate::derivatives::set_real_input_derivatives::<M>(c, vr, n, order, value)
-                    }
-                })
-            }
-            #[unsafe(export_name = "fmi2GetRealOutputDerivatives")]
-            pub unsafe extern "C" fn get_real_output_derivatives(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                n: usize,
-                order: *const fmi2Integer,
-                value: *mut fmi2Real,
-            ) -> fmi2Status {
-                $crate::boundary::panic_boundary(|| {
-                    // SAFETY: the caller upholds the FMI 2.0 contract of this function.
-                    unsafe {
-                        $crate::derivatives::get_real_output_derivatives::<M>(
-                            c, vr, n, order, value,
-                        )
-                    }
-                })
-            }
-            #[unsafe(export_name = "fmi2DoStep")]
-            pub unsafe extern "C" fn do_step(
-                c: fmi2Component,
-                t: fmi2Real,
-                h: fmi2Real,
-                no_prior: fmi2Boolean,
-            ) -> fmi2Status {
-                $crate::boundary::panic_boundary(|| {
-                    // SAFETY: the caller upholds the FMI 2.0 contract of this function.
-                    unsafe { api::do_step::<M>(c, t, h, no_prior) }
-                })
-            }
-            #[unsafe(export_name = "fmi2CancelStep")]
-            pub unsafe extern "C" fn cancel_step(c: fmi2Component) -> fmi2Status {
-                $crate::boundary::panic_boundary(|| {
-                    // SAFETY: the caller upholds the FMI 2.0 contract of this function.
-                    unsafe { api::cancel_step::<M>(c) }
-                })
-            }
-            #[unsafe(export_name = "fmi2GetStatus")]
-            pub unsafe extern "C" fn get_status(
-                c: fmi2Component,
-                kind: fmi2StatusKind,
-                v: *mut fmi2Status,
-            ) -> fmi2Status {
-                $crate::boundary::panic_boundary(|| {
-                    // SAFETY: the caller upholds the FMI 2.0 contract of this function.
-                    unsafe { api::get_status::<M>(c, kind, v) }
-                })
-            }
-            #[unsafe(export_name = "fmi2GetRealStatus")]
-            pub unsafe extern "C" fn get_real_status(
-                c: fmi2Component,
-                kind: fmi2StatusKind,
-                v: *mut fmi2Real,
-            ) -> fmi2Status {
-                $crate::boundary::panic_boundary(|| {
-                    // SAFETY: the caller upholds the FMI 2.0 contract of this function.
-                    unsafe { api::get_real_status::<M>(c, kind, v) }
-                })
-            }
-            #[unsafe(export_name = "fmi2GetIntegerStatus")]
-            pub unsafe extern "C" fn get_integer_status(
-                c: fmi2Component,
-                kind: fmi2StatusKind,
-                _v: *mut fmi2Integer,
-            ) -> fmi2Status {
-                $crate::boundary::panic_boundary(|| {
-                    // SAFETY: the caller upholds the FMI 2.0 contract of this function.
-                    unsafe { api::get_integer_status::<M>(c, kind) }
-                })
-            }
-            #[unsafe(export_name = "fmi2GetBooleanStatus")]
-            pub unsafe extern "C" fn get_boolean_status(
-                c: fmi2Component,
-                kind: fmi2StatusKind,
-                v: *mut fmi2Boolean,
-            ) -> fmi2Status {
-                $crate::boundary::panic_boundary(|| {
-                    // SAFETY: the caller upholds the FMI 2.0 contract of this function.
-                    unsafe { api::get_boolean_status::<M>(c, kind, v) }
-                })
-            }
-            #[unsafe(export_name = "fmi2GetStringStatus")]
-            pub unsafe extern "C" fn get_string_status(
-                c: fmi2Component,
-                kind: fmi2StatusKind,
-                _v: *mut fmi2String,
-            ) -> fmi2Status {
-                $crate::boundary::panic_boundary(|| {
-                    // SAFETY: the caller upholds the FMI 2.0 contract of this function.
-                    unsafe { api::get_string_status::<M>(c, kind) }
-                })
-            }
+                $crate::derivatives::get_real_output_derivatives::<M>(c, vr, n, order, value)
+            });
+
+            shim!("fmi2DoStep" fn do_step(
+                c: fmi2Component, t: fmi2Real, h: fmi2Real, no_prior: fmi2Boolean,
+            ) -> fmi2Status { api::do_step::<M>(c, t, h, no_prior) });
+            shim!("fmi2CancelStep" fn cancel_step(c: fmi2Component) -> fmi2Status {
+                api::cancel_step::<M>(c)
+            });
+            shim!("fmi2GetStatus" fn get_status(
+                c: fmi2Component, kind: fmi2StatusKind, v: *mut fmi2Status,
+            ) -> fmi2Status { api::get_status::<M>(c, kind, v) });
+            shim!("fmi2GetRealStatus" fn get_real_status(
+                c: fmi2Component, kind: fmi2StatusKind, v: *mut fmi2Real,
+            ) -> fmi2Status { api::get_real_status::<M>(c, kind, v) });
+            shim!("fmi2GetIntegerStatus" fn get_integer_status(
+                c: fmi2Component, kind: fmi2StatusKind, _v: *mut fmi2Integer,
+            ) -> fmi2Status { api::get_integer_status::<M>(c, kind) });
+            shim!("fmi2GetBooleanStatus" fn get_boolean_status(
+                c: fmi2Component, kind: fmi2StatusKind, v: *mut fmi2Boolean,
+            ) -> fmi2Status { api::get_boolean_status::<M>(c, kind, v) });
+            shim!("fmi2GetStringStatus" fn get_string_status(
+                c: fmi2Component, kind: fmi2StatusKind, _v: *mut fmi2String,
+            ) -> fmi2Status { api::get_string_status::<M>(c, kind) });
         }
     };
 }

@@ -47,23 +47,6 @@ pub use unit_api;
 /// The heap object behind an `fmi3Instance`: the core's instance with FMI 3.0's logger.
 pub type Instance<M> = export_core::Instance<M, abi::Fmi3>;
 
-/// One exported C function: its standard name, its signature, and a body run inside
-/// [`boundary::panic_boundary`] as an `unsafe` block (the caller's FMI 3.0 contract).
-#[doc(hidden)]
-#[macro_export]
-macro_rules! fmi3_shim {
-    ($c_name:literal fn $name:ident($($arg:ident: $ty:ty),* $(,)?) $(-> $ret:ty)? { $($body:tt)* }) => {
-        #[unsafe(export_name = $c_name)]
-        #[allow(clippy::too_many_arguments)]
-        pub unsafe extern "C" fn $name($($arg: $ty),*) $(-> $ret)? {
-            $crate::boundary::panic_boundary(|| {
-                // SAFETY: the caller upholds the FMI 3.0 contract of this function.
-                unsafe { $($body)* }
-            })
-        }
-    };
-}
-
 /// Emit the FMI 3.0 Co-Simulation C API for a [`unit_api::CoSimModel`] type, plus
 /// `pub fn fmi3_model_info()` and `pub fn fmi3_model_description_xml()`.
 ///
@@ -93,17 +76,17 @@ macro_rules! export_fmi3 {
             use super::fmi3_model_info;
             use $crate::api;
             use $crate::ffi::*;
-            use $crate::fmi3_shim;
+            use $crate::export_core::shim;
             type M = super::Fmi3ExportedModel;
 
             #[unsafe(export_name = "fmi3GetVersion")]
             pub extern "C" fn get_version() -> fmi3String {
                 $crate::boundary::panic_boundary(|| api::get_version())
             }
-            fmi3_shim!("fmi3SetDebugLogging" fn set_debug_logging(
+            shim!("fmi3SetDebugLogging" fn set_debug_logging(
                 c: fmi3Instance, on: fmi3Boolean, n: usize, cats: *const fmi3String,
             ) -> fmi3Status { api::set_debug_logging::<M>(c, on, n, cats) });
-            fmi3_shim!("fmi3InstantiateCoSimulation" fn instantiate_co_simulation(
+            shim!("fmi3InstantiateCoSimulation" fn instantiate_co_simulation(
                 name: fmi3String, token: fmi3String, resources: fmi3String,
                 visible: fmi3Boolean, logging_on: fmi3Boolean, event_mode_used: fmi3Boolean,
                 early_return_allowed: fmi3Boolean, required: *const fmi3ValueReference,
@@ -117,7 +100,7 @@ macro_rules! export_fmi3 {
                     environment, log_message, intermediate_update,
                 )
             });
-            fmi3_shim!("fmi3InstantiateModelExchange" fn instantiate_model_exchange(
+            shim!("fmi3InstantiateModelExchange" fn instantiate_model_exchange(
                 name: fmi3String, _token: fmi3String, _resources: fmi3String,
                 _visible: fmi3Boolean, _logging_on: fmi3Boolean,
                 environment: fmi3InstanceEnvironment, log_message: fmi3LogMessageCallback,
@@ -126,7 +109,7 @@ macro_rules! export_fmi3 {
                     "fmi3InstantiateModelExchange", name, environment, log_message,
                 )
             });
-            fmi3_shim!("fmi3InstantiateScheduledExecution" fn instantiate_scheduled_execution(
+            shim!("fmi3InstantiateScheduledExecution" fn instantiate_scheduled_execution(
                 name: fmi3String, _token: fmi3String, _resources: fmi3String,
                 _visible: fmi3Boolean, _logging_on: fmi3Boolean,
                 environment: fmi3InstanceEnvironment, log_message: fmi3LogMessageCallback,
@@ -137,25 +120,25 @@ macro_rules! export_fmi3 {
                     "fmi3InstantiateScheduledExecution", name, environment, log_message,
                 )
             });
-            fmi3_shim!("fmi3FreeInstance" fn free_instance(c: fmi3Instance) {
+            shim!("fmi3FreeInstance" fn free_instance(c: fmi3Instance) {
                 api::free_instance::<M>(c)
             });
-            fmi3_shim!("fmi3EnterInitializationMode" fn enter_initialization_mode(
+            shim!("fmi3EnterInitializationMode" fn enter_initialization_mode(
                 c: fmi3Instance, tol_defined: fmi3Boolean, tol: fmi3Float64,
                 start: fmi3Float64, stop_defined: fmi3Boolean, stop: fmi3Float64,
             ) -> fmi3Status {
                 api::enter_initialization_mode::<M>(c, tol_defined, tol, start, stop_defined, stop)
             });
-            fmi3_shim!("fmi3ExitInitializationMode" fn exit_initialization_mode(
+            shim!("fmi3ExitInitializationMode" fn exit_initialization_mode(
                 c: fmi3Instance,
             ) -> fmi3Status { api::exit_initialization_mode::<M>(c) });
-            fmi3_shim!("fmi3Terminate" fn terminate(c: fmi3Instance) -> fmi3Status {
+            shim!("fmi3Terminate" fn terminate(c: fmi3Instance) -> fmi3Status {
                 api::terminate::<M>(c)
             });
-            fmi3_shim!("fmi3Reset" fn reset(c: fmi3Instance) -> fmi3Status {
+            shim!("fmi3Reset" fn reset(c: fmi3Instance) -> fmi3Status {
                 api::reset::<M>(c)
             });
-            fmi3_shim!("fmi3DoStep" fn do_step(
+            shim!("fmi3DoStep" fn do_step(
                 c: fmi3Instance, t: fmi3Float64, h: fmi3Float64, no_prior: fmi3Boolean,
                 event: *mut fmi3Boolean, terminate: *mut fmi3Boolean, early: *mut fmi3Boolean,
                 last: *mut fmi3Float64,
@@ -163,27 +146,27 @@ macro_rules! export_fmi3 {
                 api::do_step::<M>(c, t, h, no_prior, event, terminate, early, last)
             });
 
-            fmi3_shim!("fmi3GetFloat64" fn get_float64(
+            shim!("fmi3GetFloat64" fn get_float64(
                 c: fmi3Instance, vr: *const fmi3ValueReference, n: usize,
                 v: *mut fmi3Float64, nv: usize,
             ) -> fmi3Status { api::get_float64::<M>(c, vr, n, v, nv) });
-            fmi3_shim!("fmi3GetInt32" fn get_int32(
+            shim!("fmi3GetInt32" fn get_int32(
                 c: fmi3Instance, vr: *const fmi3ValueReference, n: usize,
                 v: *mut fmi3Int32, nv: usize,
             ) -> fmi3Status { api::get_int32::<M>(c, vr, n, v, nv) });
-            fmi3_shim!("fmi3GetBoolean" fn get_boolean(
+            shim!("fmi3GetBoolean" fn get_boolean(
                 c: fmi3Instance, vr: *const fmi3ValueReference, n: usize,
                 v: *mut fmi3Boolean, nv: usize,
             ) -> fmi3Status { api::get_boolean::<M>(c, vr, n, v, nv) });
-            fmi3_shim!("fmi3SetFloat64" fn set_float64(
+            shim!("fmi3SetFloat64" fn set_float64(
                 c: fmi3Instance, vr: *const fmi3ValueReference, n: usize,
                 v: *const fmi3Float64, nv: usize,
             ) -> fmi3Status { api::set_float64::<M>(c, vr, n, v, nv) });
-            fmi3_shim!("fmi3SetInt32" fn set_int32(
+            shim!("fmi3SetInt32" fn set_int32(
                 c: fmi3Instance, vr: *const fmi3ValueReference, n: usize,
                 v: *const fmi3Int32, nv: usize,
             ) -> fmi3Status { api::set_int32::<M>(c, vr, n, v, nv) });
-            fmi3_shim!("fmi3SetBoolean" fn set_boolean(
+            shim!("fmi3SetBoolean" fn set_boolean(
                 c: fmi3Instance, vr: *const fmi3ValueReference, n: usize,
                 v: *const fmi3Boolean, nv: usize,
             ) -> fmi3Status { api::set_boolean::<M>(c, vr, n, v, nv) });
@@ -208,41 +191,41 @@ macro_rules! export_fmi3 {
                 "fmi3SetUInt64" set_uint64 "UInt64" set *const fmi3UInt64,
                 "fmi3SetString" set_string "String" set *const fmi3String,
             );
-            fmi3_shim!("fmi3GetBinary" fn get_binary(
+            shim!("fmi3GetBinary" fn get_binary(
                 c: fmi3Instance, vr: *const fmi3ValueReference, n: usize,
                 _sizes: *mut usize, _v: *mut fmi3Binary, _nv: usize,
             ) -> fmi3Status { api::absent_type::<M>(c, "fmi3GetBinary", "Binary", true, vr, n) });
-            fmi3_shim!("fmi3SetBinary" fn set_binary(
+            shim!("fmi3SetBinary" fn set_binary(
                 c: fmi3Instance, vr: *const fmi3ValueReference, n: usize,
                 _sizes: *const usize, _v: *const fmi3Binary, _nv: usize,
             ) -> fmi3Status { api::absent_type::<M>(c, "fmi3SetBinary", "Binary", false, vr, n) });
-            fmi3_shim!("fmi3GetClock" fn get_clock(
+            shim!("fmi3GetClock" fn get_clock(
                 c: fmi3Instance, vr: *const fmi3ValueReference, n: usize, _v: *mut fmi3Clock,
             ) -> fmi3Status { api::absent_type::<M>(c, "fmi3GetClock", "Clock", true, vr, n) });
-            fmi3_shim!("fmi3SetClock" fn set_clock(
+            shim!("fmi3SetClock" fn set_clock(
                 c: fmi3Instance, vr: *const fmi3ValueReference, n: usize, _v: *const fmi3Clock,
             ) -> fmi3Status { api::absent_type::<M>(c, "fmi3SetClock", "Clock", false, vr, n) });
 
-            fmi3_shim!("fmi3GetFMUState" fn get_fmu_state(
+            shim!("fmi3GetFMUState" fn get_fmu_state(
                 c: fmi3Instance, s: *mut fmi3FMUState,
             ) -> fmi3Status { api::get_fmu_state::<M>(c, s) });
-            fmi3_shim!("fmi3SetFMUState" fn set_fmu_state(
+            shim!("fmi3SetFMUState" fn set_fmu_state(
                 c: fmi3Instance, s: fmi3FMUState,
             ) -> fmi3Status { api::set_fmu_state::<M>(c, s) });
-            fmi3_shim!("fmi3FreeFMUState" fn free_fmu_state(
+            shim!("fmi3FreeFMUState" fn free_fmu_state(
                 c: fmi3Instance, s: *mut fmi3FMUState,
             ) -> fmi3Status { api::free_fmu_state::<M>(c, s) });
-            fmi3_shim!("fmi3SerializedFMUStateSize" fn serialized_fmu_state_size(
+            shim!("fmi3SerializedFMUStateSize" fn serialized_fmu_state_size(
                 c: fmi3Instance, s: fmi3FMUState, size: *mut usize,
             ) -> fmi3Status { api::serialized_fmu_state_size::<M>(c, s, size) });
-            fmi3_shim!("fmi3SerializeFMUState" fn serialize_fmu_state(
+            shim!("fmi3SerializeFMUState" fn serialize_fmu_state(
                 c: fmi3Instance, s: fmi3FMUState, bytes: *mut fmi3Byte, size: usize,
             ) -> fmi3Status { api::serialize_fmu_state::<M>(c, s, bytes, size) });
-            fmi3_shim!("fmi3DeserializeFMUState" fn deserialize_fmu_state(
+            shim!("fmi3DeserializeFMUState" fn deserialize_fmu_state(
                 c: fmi3Instance, bytes: *const fmi3Byte, size: usize, s: *mut fmi3FMUState,
             ) -> fmi3Status { api::deserialize_fmu_state::<M>(c, bytes, size, s) });
 
-            fmi3_shim!("fmi3GetOutputDerivatives" fn get_output_derivatives(
+            shim!("fmi3GetOutputDerivatives" fn get_output_derivatives(
                 c: fmi3Instance, vr: *const fmi3ValueReference, n: usize,
                 orders: *const fmi3Int32, v: *mut fmi3Float64, nv: usize,
             ) -> fmi3Status { $crate::derivatives::get_output_derivatives::<M>(c, vr, n, orders, v, nv) });
@@ -346,7 +329,7 @@ macro_rules! export_fmi3 {
 macro_rules! fmi3_absent_types {
     ($m:ty; $($c_name:literal $name:ident $type_name:literal $dir:ident $ptr:ty),* $(,)?) => {
         $(
-            $crate::fmi3_shim!($c_name fn $name(
+            $crate::export_core::shim!($c_name fn $name(
                 c: fmi3Instance, vr: *const fmi3ValueReference, n: usize, _v: $ptr, _nv: usize,
             ) -> fmi3Status {
                 $crate::api::absent_type::<$m>(
@@ -365,7 +348,7 @@ macro_rules! fmi3_absent_types {
 macro_rules! fmi3_unsupported {
     ($m:ty; $($c_name:literal $name:ident($($arg:ident: $ty:ty),* $(,)?) $reason:literal),* $(,)?) => {
         $(
-            $crate::fmi3_shim!($c_name fn $name(c: fmi3Instance, $($arg: $ty),*) -> fmi3Status {
+            $crate::export_core::shim!($c_name fn $name(c: fmi3Instance, $($arg: $ty),*) -> fmi3Status {
                 $crate::api::unsupported::<$m>(c, $c_name, $reason)
             });
         )*

@@ -12,7 +12,9 @@ use std::process::ExitCode;
 
 use anyhow::{Context, Result};
 use orchestrator::fmu::{CheckOptions, Fmu, LogOptions};
-use orchestrator::master::{self, MemoryRecorder, Options, Record, RecordError, Recorder};
+use orchestrator::master::{
+    self, AlgorithmSettings, MemoryRecorder, Options, Record, RecordError, Recorder,
+};
 use orchestrator::results::CsvRecorder;
 use orchestrator::ssp;
 
@@ -65,7 +67,10 @@ pub(crate) fn main(args: Args) -> Result<ExitCode> {
         stop: args.steps as f64 * args.step,
         step: args.step,
         algorithm: args.algorithm.algorithm,
-        iterative: args.algorithm.iterative,
+        settings: AlgorithmSettings {
+            iterative: args.algorithm.iterative,
+            ..AlgorithmSettings::default()
+        },
         input_derivatives: args.algorithm.input_derivatives,
         ..Options::default()
     };

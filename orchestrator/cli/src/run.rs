@@ -6,7 +6,7 @@ use std::process::ExitCode;
 
 use anyhow::{Context, Result, bail};
 use orchestrator::fmu::{CheckOptions, LogOptions};
-use orchestrator::master::{self, MasterError, Options, Record, RecordError};
+use orchestrator::master::{self, AlgorithmSettings, MasterError, Options, Record, RecordError};
 use orchestrator::results::CsvRecorder;
 use orchestrator::ssp;
 
@@ -135,10 +135,12 @@ pub(crate) fn main(args: Args) -> Result<ExitCode> {
         stop,
         step,
         algorithm: args.algorithm.algorithm,
-        iterative: args.algorithm.iterative,
+        settings: AlgorithmSettings {
+            order: args.order,
+            parallel: args.parallel,
+            iterative: args.algorithm.iterative,
+        },
         input_derivatives: args.algorithm.input_derivatives,
-        order: args.order,
-        parallel: args.parallel,
         record: if record.is_empty() {
             Record::DeclaredOutputs
         } else {

@@ -13,9 +13,9 @@ use crate::fmu::FmuError;
 use crate::slave::{Slave, SlaveState};
 use crate::ssp::System;
 
-use super::iterative::IterationStats;
+use super::iterative::{IterationStats, IterativeOptions};
 use super::plan::{Node, pull, pull_from};
-use super::{MasterError, Options, gauss_seidel, iterative, jacobi};
+use super::{MasterError, gauss_seidel, iterative, jacobi};
 
 /// Why a communication step failed.
 #[derive(Debug, thiserror::Error)]
@@ -81,21 +81,50 @@ pub trait Algorithm: Send {
     }
 }
 
-/// A registered algorithm: its name on the command line, a one-line help and how to build
-/// it for a system.
+/// A registered algorithm: its name on the command line, a one-line help, how to build it
+/// for a system and how it passes input derivatives.
 #[derive(Debug)]
 pub struct AlgorithmEntry {
     /// The name (`--algorithm NAME`).
     pub name: &'static str,
     /// One line for `--help`.
     pub help: &'static str,
-    /// Build the algorithm for `system` with the run's options (it may read its own options,
-    /// e.g. `order` or `parallel`, and refuse them).
+    /// Build the algorithm for `system` with the algorithms' settings (it reads its own,
+    /// e.g. `order` or `parallel`, and may refuse them).
     pub build: Build,
+    /// True if the algorithm steps each interpolated input on the secant over the step
+    /// (it iterates to the end value), false if it extrapolates from the sources' output
+    /// derivatives (explicit schemes).
+    pub secant_inputs: bool,
 }
 
-/// How a registered algorithm is built for a system with the run's options.
-pub type Build = fn(&System, &Options) -> Result<Box<dyn Algorithm>, MasterError>;
+/// How a registered algorithm is built for a system with its settings.
+pub type Build = fn(&System, &AlgorithmSettings) -> Result<Box<dyn Algorithm>, MasterError>;
+
+/// The settings of the registered algorithms, each read only by its own: a run's
+/// [`Options`](super::Options) carries them whole and names none, so an algorithm with a
+/// setting of its own adds it here, beside the registry.
+#[derive(Debug, Clone)]
+pub struct AlgorithmSettings {
+    /// Gauss–Seidel order by component name (all of them); default: the connection graph.
+    /// Read by `gauss-seidel` and by `iterative` with a Gauss–Seidel sweep.
+    pub order: Option<Vec<String>>,
+    /// Step the units of a Jacobi step on parallel threads (pays off only for costly
+    /// units). Read by `jacobi`.
+    pub parallel: bool,
+    /// The iterative coupling's tolerance, sweeps, accelerator and step floor.
+    pub iterative: IterativeOptions,
+}
+
+impl Default for AlgorithmSettings {
+    fn default() -> Self {
+        Self {
+            order: None,
+            parallel: false,
+            iterative: IterativeOptions::DEFAULT,
+        }
+    }
+}
 
 /// Every algorithm this master runs; the first is the default.
 pub static ALGORITHMS: &[AlgorithmEntry] = &[jacobi::ENTRY, gauss_seidel::ENTRY, iterative::ENTRY];

@@ -8,15 +8,16 @@
 
 use crate::ssp::System;
 
-use super::algorithm::{Algorithm, AlgorithmEntry, Coupling, StepError};
+use super::MasterError;
+use super::algorithm::{Algorithm, AlgorithmEntry, AlgorithmSettings, Coupling, StepError};
 use super::error::OrderProblem;
-use super::{MasterError, Options};
 
 /// The registry entry.
 pub(crate) const ENTRY: AlgorithmEntry = AlgorithmEntry {
     name: "gauss-seidel",
     help: "slaves step in order (--order, else the connection graph), each on the newest outputs",
     build,
+    secant_inputs: false,
 };
 
 struct GaussSeidel {
@@ -25,7 +26,7 @@ struct GaussSeidel {
     stepped: Vec<bool>,
 }
 
-fn build(system: &System, options: &Options) -> Result<Box<dyn Algorithm>, MasterError> {
+fn build(system: &System, options: &AlgorithmSettings) -> Result<Box<dyn Algorithm>, MasterError> {
     Ok(Box::new(GaussSeidel {
         order: order(system, options.order.as_deref())?,
         stepped: vec![false; system.components.len()],

@@ -23,8 +23,8 @@ use crate::fmu::FmuError;
 use crate::slave::SlaveState;
 use crate::ssp::System;
 
-use super::algorithm::{Algorithm, AlgorithmEntry, Coupling, StepError};
-use super::{MasterError, Options, gauss_seidel};
+use super::algorithm::{Algorithm, AlgorithmEntry, AlgorithmSettings, Coupling, StepError};
+use super::{MasterError, gauss_seidel};
 
 /// The registry entry.
 pub(crate) const ENTRY: AlgorithmEntry = AlgorithmEntry {
@@ -33,6 +33,7 @@ pub(crate) const ENTRY: AlgorithmEntry = AlgorithmEntry {
            residual is below --tolerance (Aitken relaxation; --sweep, --max-iterations, \
            halves discarded or unconverged steps down to --min-step)",
     build,
+    secant_inputs: true,
 };
 
 /// How one sweep steps the slaves.
@@ -208,7 +209,7 @@ impl From<IterationError> for StepError {
     }
 }
 
-fn build(system: &System, options: &Options) -> Result<Box<dyn Algorithm>, MasterError> {
+fn build(system: &System, options: &AlgorithmSettings) -> Result<Box<dyn Algorithm>, MasterError> {
     let o = options.iterative;
     for component in &system.components {
         let can = component

@@ -1,27 +1,28 @@
 //! Jacobi coupling: every slave steps from `t_k` on the outputs all slaves had at `t_k`.
 //!
 //! The slaves are independent within a step, so they may run on parallel threads (rayon,
-//! `Options::parallel`); the connections are copied afterwards in one sequential pass.
+//! `AlgorithmSettings::parallel`); the connections are copied afterwards in one sequential pass.
 //! Parallel stepping costs a few microseconds of thread hand-off per step, so it pays only
 //! when slaves' steps are expensive; it is off by default.
 
 use crate::ssp::System;
 
-use super::algorithm::{Algorithm, AlgorithmEntry, Coupling, StepError};
-use super::{MasterError, Options};
+use super::MasterError;
+use super::algorithm::{Algorithm, AlgorithmEntry, AlgorithmSettings, Coupling, StepError};
 
 /// The registry entry.
 pub(crate) const ENTRY: AlgorithmEntry = AlgorithmEntry {
     name: "jacobi",
     help: "every slave steps on the previous communication point's outputs (--parallel)",
     build,
+    secant_inputs: false,
 };
 
 struct Jacobi {
     parallel: bool,
 }
 
-fn build(_system: &System, options: &Options) -> Result<Box<dyn Algorithm>, MasterError> {
+fn build(_system: &System, options: &AlgorithmSettings) -> Result<Box<dyn Algorithm>, MasterError> {
     Ok(Box::new(Jacobi {
         parallel: options.parallel,
     }))

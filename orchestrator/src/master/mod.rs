@@ -45,7 +45,9 @@ use crate::fmu::{CheckOptions, Fmu, LogOptions};
 use crate::slave::Slave;
 use crate::ssp::System;
 
-pub use algorithm::{ALGORITHMS, Algorithm, AlgorithmEntry, Build, Coupling, StepError, algorithm};
+pub use algorithm::{
+    ALGORITHMS, Algorithm, AlgorithmEntry, AlgorithmSettings, Build, Coupling, StepError, algorithm,
+};
 pub use derivatives::DerivativeUse;
 pub use error::{MasterError, OrderProblem};
 pub use iterative::{Acceleration, IterationError, IterationStats, IterativeOptions, Sweep};
@@ -63,12 +65,8 @@ pub struct Options {
     pub step: f64,
     /// Coupling: an entry of [`ALGORITHMS`].
     pub algorithm: &'static AlgorithmEntry,
-    /// Gauss–Seidel order by component name (all of them); default: the connection graph.
-    pub order: Option<Vec<String>>,
-    /// Step the units of a Jacobi step on parallel threads (pays off only for costly units).
-    pub parallel: bool,
-    /// The iterative coupling's tolerance, sweeps, accelerator and step floor.
-    pub iterative: IterativeOptions,
+    /// The algorithms' own settings (each reads its own).
+    pub settings: AlgorithmSettings,
     /// What to record.
     pub record: Record,
     /// Record every this many steps (≥ 1).
@@ -100,9 +98,7 @@ impl Default for Options {
             stop: 1.0,
             step: 1e-3,
             algorithm: &ALGORITHMS[0],
-            order: None,
-            parallel: false,
-            iterative: IterativeOptions::DEFAULT,
+            settings: AlgorithmSettings::default(),
             record: Record::DeclaredOutputs,
             every: 1,
             check: CheckOptions::default(),
@@ -255,11 +251,10 @@ pub fn run_slaves(
     let mut nodes: Vec<plan::Node> = slaves.into_iter().map(plan::Node::new).collect();
     let (names, columns) = plan::wire(system, &mut nodes, &options.record)?;
     let types: Vec<DataType> = columns.iter().map(|c| c.data_type).collect();
-    let derivatives = options.input_derivatives.then(|| {
-        let secant = options.algorithm.name == "iterative";
-        derivatives::plan(system, &mut nodes, secant)
-    });
-    let mut algorithm = (options.algorithm.build)(system, options)?;
+    let derivatives = options
+        .input_derivatives
+        .then(|| derivatives::plan(system, &mut nodes, options.algorithm.secant_inputs));
+    let mut algorithm = (options.algorithm.build)(system, &options.settings)?;
     recorder.start(&names, &types)?;
     let mut row = vec![0.0; columns.len()];
     let fail = |recorder: &mut dyn Recorder, time: f64, error: StepError| {

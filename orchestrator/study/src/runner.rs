@@ -24,7 +24,8 @@ use std::path::{Path, PathBuf};
 
 use fmi2_schema::DataType;
 use orchestrator::master::{
-    self, AlgorithmEntry, IterativeOptions, MasterError, Options, Record, RecordError, Recorder,
+    self, AlgorithmEntry, AlgorithmSettings, IterativeOptions, MasterError, Options, Record,
+    RecordError, Recorder,
 };
 use orchestrator::ssp::{self, ParameterStyle, SspError, System};
 use rayon::prelude::*;
@@ -369,7 +370,10 @@ fn reduce(
         step: plan.step,
         record: Record::Variables(plan.record.clone()),
         algorithm: settings.algorithm,
-        iterative: settings.iterative,
+        settings: AlgorithmSettings {
+            iterative: settings.iterative,
+            ..AlgorithmSettings::default()
+        },
         input_derivatives: settings.input_derivatives,
         ..Options::default()
     };

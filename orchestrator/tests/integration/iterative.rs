@@ -5,7 +5,8 @@
 //! did not converge, and covers a discarded step in halves down to the floor.
 
 use orchestrator::master::{
-    Acceleration, IterationStats, IterativeOptions, MasterError, MemoryRecorder, Options, Sweep,
+    Acceleration, AlgorithmSettings, IterationStats, IterativeOptions, MasterError, MemoryRecorder,
+    Options, Sweep,
 };
 use orchestrator::ssp::System;
 
@@ -16,7 +17,10 @@ fn iterative(step: f64, iterative: IterativeOptions) -> Options {
     Options {
         step,
         algorithm: algorithm("iterative"),
-        iterative,
+        settings: AlgorithmSettings {
+            iterative,
+            ..AlgorithmSettings::default()
+        },
         ..Options::default()
     }
 }

@@ -6,7 +6,8 @@
 //! named in the partial results.
 
 use orchestrator::master::{
-    self, ALGORITHMS, AlgorithmEntry, MasterError, MemoryRecorder, Options, Record, step_count,
+    self, ALGORITHMS, AlgorithmEntry, AlgorithmSettings, MasterError, MemoryRecorder, Options,
+    Record, step_count,
 };
 use orchestrator::results::CsvRecorder;
 use orchestrator::ssp::System;
@@ -98,7 +99,10 @@ fn parallel_jacobi_gives_identical_results() {
         ..Options::default()
     };
     let parallel = Options {
-        parallel: true,
+        settings: AlgorithmSettings {
+            parallel: true,
+            ..AlgorithmSettings::default()
+        },
         ..serial.clone()
     };
     assert_eq!(
@@ -185,7 +189,10 @@ fn gauss_seidel_order_is_checked() {
     ] {
         let options = Options {
             algorithm: algorithm("gauss-seidel"),
-            order: Some(order.into_iter().map(String::from).collect()),
+            settings: AlgorithmSettings {
+                order: Some(order.into_iter().map(String::from).collect()),
+                ..AlgorithmSettings::default()
+            },
             step: 0.1,
             ..Options::default()
         };
@@ -273,7 +280,10 @@ fn gauss_seidel_follows_the_connection_graph_not_the_document() {
         stop: 0.5,
         step: 0.1,
         algorithm: algorithm("gauss-seidel"),
-        order: order.map(|o| o.iter().map(|s| s.to_string()).collect()),
+        settings: AlgorithmSettings {
+            order: order.map(|o| o.iter().map(|s| s.to_string()).collect()),
+            ..AlgorithmSettings::default()
+        },
         ..Options::default()
     };
     let graph = run(&system, &options(None)).unwrap();

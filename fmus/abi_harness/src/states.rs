@@ -1,10 +1,10 @@
-//! The properties every serialized FMU state of the exporters must have, written once for
-//! the FMI 2.0 and the FMI 3.0 ABI tests (both exporters share `export-core`'s format:
+//! The properties every serialized FMU state of the exporters must have, checked once on
+//! `export-core` (its `tests/snapshots.rs`), whose format both exporters share (
 //! magic `BCS1`, CRC-32 of the payload, postcard of fingerprint, machine state, start time,
 //! time, flags and model).
 //!
 //! Each check takes the bytes of a good state and a closure that hands one candidate to the
-//! FMU under test through its C ABI (deserialize into a null slot, then reset the instance)
+//! instance under test (deserialize into a null slot, then reset the instance)
 //! and says whether it was refused: `Ok(())` when the call returned the error status and
 //! left the slot null, `Err(what happened)` otherwise.
 

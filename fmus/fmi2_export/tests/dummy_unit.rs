@@ -2,13 +2,15 @@
 //! illegal call orders, out-of-range `fmuType` ints, a panicking model, warnings, discarded
 //! steps and the unit's own log category, bad value references and arguments, FMU state
 //! get/set and serialization round trips, and independent instances in parallel threads.
+//! The snapshot format and its corruption sweeps are the core's, tested once in
+//! `export_core/tests/snapshots.rs`.
 
 use std::ffi::c_void;
 use std::ptr::{null, null_mut};
 use std::sync::{Arc, LazyLock};
 
 use abi_harness::dummy::{Dummy, OFFSET_NAMES, SHIFTED_NAMES};
-use abi_harness::{Fmu, fmu, states};
+use abi_harness::{Fmu, fmu};
 use fmi2_export::ffi::*;
 
 fmi2_export::export_fmi2!(Dummy);
@@ -793,77 +795,4 @@ fn freed_and_foreign_handles_are_errors_not_crashes() {
     assert_ne!(c, d);
     FMU.initialize(d);
     FMU.free(d);
-}
-
-/// The serialized state of a dummy after three steps.
-fn saved_bytes(master: &abi_harness::Master<'_>) -> Vec<fmi2Byte> {
-    let c = master.instantiate();
-    FMU.initialize(c);
-    run(c, 0.0, 3, 0.1);
-    let mut saved = FMU.save(c);
-    let bytes = FMU.serialize(c, saved);
-    FMU.free_state(c, &mut saved);
-    FMU.free(c);
-    bytes
-}
-
-/// Deserialize `bytes` into a null slot of `c`, then reset `c`: `Ok` if refused.
-fn refused(c: fmi2Component, bytes: &[u8]) -> Result<(), String> {
-    let bytes: Vec<fmi2Byte> = bytes.iter().map(|&b| b as fmi2Byte).collect();
-    let mut state: fmi2FMUstate = null_mut();
-    let status = FMU.deserialize(c, &bytes, &mut state);
-    assert_eq!(FMU.reset(c), fmi2OK);
-    if status == fmi2Error && state.is_null() {
-        Ok(())
-    } else {
-        Err(format!("status {status}, state null: {}", state.is_null()))
-    }
-}
-
-/// The serialized state of a dummy after three steps, as bytes.
-fn saved_u8(master: &abi_harness::Master<'_>) -> Vec<u8> {
-    saved_bytes(master).iter().map(|&b| b as u8).collect()
-}
-
-#[test]
-fn every_corrupted_byte_of_a_serialized_state_is_refused() {
-    let master = FMU.master();
-    let bytes = saved_u8(&master);
-    let c = master.instantiate();
-    states::every_corrupted_byte_is_refused(&bytes, |b| refused(c, b));
-    assert!(master.last_message().contains("are not a state of dummy"));
-    FMU.free(c);
-}
-
-#[test]
-fn a_state_with_a_valid_checksum_but_impossible_content_is_refused() {
-    let master = FMU.master();
-    let bytes = saved_u8(&master);
-    let guid = &FMU.description.guid;
-    assert_eq!(
-        states::stored_time(&bytes, guid),
-        0.30000000000000004,
-        "the layout assumed"
-    );
-    let c = master.instantiate();
-    refused(c, &states::forged_with_nan_time(&bytes, guid)).unwrap();
-    let message = master.last_message();
-    assert!(message.contains("time NaN and start time 0"), "{message}");
-    // The untouched bytes still restore.
-    let good: Vec<fmi2Byte> = bytes.iter().map(|&b| b as fmi2Byte).collect();
-    let mut state: fmi2FMUstate = null_mut();
-    assert_eq!(FMU.deserialize(c, &good, &mut state), fmi2OK);
-    FMU.free_state(c, &mut state);
-    FMU.free(c);
-}
-
-/// Property with a fixed seed: randomly mutated serialized states (several edits each,
-/// spans deleted or duplicated, tokens inserted) are refused, never restored or crashed on.
-#[test]
-fn mutated_serialized_states_are_refused() {
-    let master = FMU.master();
-    let bytes = saved_u8(&master);
-    let c = master.instantiate();
-    states::mutated_states_are_refused(&bytes, 2026, |b| refused(c, b));
-    FMU.free(c);
 }

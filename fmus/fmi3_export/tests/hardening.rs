@@ -2,17 +2,18 @@
 //! checked through the C ABI with the exporters' dummy unit: a registry of live instances
 //! (double `fmi3FreeInstance`, calls after free, foreign handles and FMI 2.0 handles of the
 //! same library are errors, nothing is written through them), impossible array lengths
-//! refused before any access, checksummed and validated FMU states (every corrupted byte,
-//! a forged state with a valid checksum, seeded random mutations and an FMI 2.0 state are
-//! refused), and a non-finite output returned as `fmi3Error` with a message naming it.
+//! refused before any access, a state of the FMI 2.0 build refused by its fingerprint, and
+//! a non-finite output returned as `fmi3Error` with a message naming it. The snapshot
+//! format and its corruption sweeps are the core's, tested once in
+//! `export_core/tests/snapshots.rs`.
 
 use std::ffi::c_void;
 use std::ptr::null_mut;
 use std::sync::LazyLock;
 
 use abi_harness::dummy::Dummy;
-use abi_harness::fmi3::{Fmu3, Master3};
-use abi_harness::{Fmu, fmu, fmu3, states};
+use abi_harness::fmi3::Fmu3;
+use abi_harness::{Fmu, fmu, fmu3};
 use fmi2_export::ffi::{fmi2Error, fmi2OK};
 use fmi3_export::ffi::*;
 
@@ -166,83 +167,6 @@ fn a_non_finite_output_is_an_error_naming_the_output() {
         "{}",
         record.message
     );
-    FMU.free(c);
-}
-
-/// The serialized state of a dummy after three steps.
-fn saved_bytes(master: &Master3<'_>) -> Vec<u8> {
-    let c = master.instantiate();
-    FMU.initialize(c);
-    run(c, 0.0, 3, 0.1);
-    let mut saved = FMU.save(c);
-    let bytes = FMU.serialize(c, saved);
-    FMU.free_state(c, &mut saved);
-    FMU.free(c);
-    bytes
-}
-
-#[test]
-fn serialized_states_carry_the_magic_and_a_checksum() {
-    let bytes = saved_bytes(&FMU.master());
-    assert_eq!(bytes[..4], *b"BCS1");
-    let crc = u32::from_le_bytes(bytes[4..8].try_into().unwrap());
-    assert_eq!(crc, crc32fast::hash(&bytes[8..]));
-}
-
-/// Deserialize `bytes` into a null slot of `c`, then reset `c`: `Ok` if refused.
-fn refused(c: fmi3Instance, bytes: &[u8]) -> Result<(), String> {
-    let mut state: fmi3FMUState = null_mut();
-    let status = FMU.deserialize(c, bytes, &mut state);
-    assert_eq!(FMU.call(FMU.f.reset, c), fmi3OK);
-    if status == fmi3Error && state.is_null() {
-        Ok(())
-    } else {
-        Err(format!("status {status}, state null: {}", state.is_null()))
-    }
-}
-
-#[test]
-fn every_corrupted_byte_of_a_serialized_state_is_refused() {
-    let master = FMU.master();
-    let bytes = saved_bytes(&master);
-    let c = master.instantiate();
-    states::every_corrupted_byte_is_refused(&bytes, |b| refused(c, b));
-    assert!(master.last_message().contains("are not a state of dummy"));
-    FMU.free(c);
-}
-
-#[test]
-fn a_state_with_a_valid_checksum_but_impossible_content_is_refused() {
-    let master = FMU.master();
-    let bytes = saved_bytes(&master);
-    let token = &FMU.description.instantiation_token;
-    assert_eq!(
-        states::stored_time(&bytes, token),
-        0.30000000000000004,
-        "the layout assumed"
-    );
-    let c = master.instantiate();
-    let mut state: fmi3FMUState = null_mut();
-    let forged = states::forged_with_nan_time(&bytes, token);
-    assert_eq!(FMU.deserialize(c, &forged, &mut state), fmi3Error);
-    assert!(state.is_null());
-    let message = master.last_message();
-    assert!(message.contains("time NaN and start time 0"), "{message}");
-    assert_eq!(FMU.call(FMU.f.reset, c), fmi3OK);
-    // The untouched bytes still restore.
-    assert_eq!(FMU.deserialize(c, &bytes, &mut state), fmi3OK);
-    FMU.free_state(c, &mut state);
-    FMU.free(c);
-}
-
-/// Property with a fixed seed: randomly mutated serialized states (several edits each,
-/// spans deleted or duplicated, tokens inserted) are refused, never restored or crashed on.
-#[test]
-fn mutated_serialized_states_are_refused() {
-    let master = FMU.master();
-    let bytes = saved_bytes(&master);
-    let c = master.instantiate();
-    states::mutated_states_are_refused(&bytes, 2027, |b| refused(c, b));
     FMU.free(c);
 }
 

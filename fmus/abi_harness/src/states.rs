@@ -1,7 +1,7 @@
 //! The properties every serialized FMU state of the exporters must have, checked once on
-//! `export-core` (its `tests/snapshots.rs`), whose format both exporters share (
-//! magic `BCS1`, CRC-32 of the payload, postcard of fingerprint, machine state, start time,
-//! time, flags and model).
+//! `export-core` (its `tests/snapshots.rs`), whose format both exporters share: magic
+//! `BCS1`, CRC-32 of the payload, postcard of fingerprint, machine state, start time, time,
+//! flags and model.
 //!
 //! Each check takes the bytes of a good state and a closure that hands one candidate to the
 //! instance under test (deserialize into a null slot, then reset the instance)

@@ -12,6 +12,13 @@ use crate::Beam;
 /// `v` (m/s), summed over the beam's modes. The undamped solution: the beam's `zeta` is not
 /// read. At resonance (`ω_n = Ω_n`) the limit is taken.
 pub fn moving_force_deflection(beam: &Beam, p: f64, v: f64, x: f64, t: f64) -> f64 {
+    beam.combine(x, &moving_force_modes(beam, p, v, t))
+}
+
+/// Frýba's modal coordinates `q_n(t)` (m) of the single span under a force `p` (N) moving at
+/// `v` (m/s) from `x = 0` at `t = 0`, `t ≤ L/v`, undamped; every load effect is a combination of
+/// them (the moment `Σ EI (nπ/L)² sin(nπx/L) q_n`).
+pub fn moving_force_modes(beam: &Beam, p: f64, v: f64, t: f64) -> Vec<f64> {
     let bp = beam.params();
     let scale = 2.0 * p / (bp.m * bp.l);
     let mut q = vec![0.0; beam.mode_count()];
@@ -25,7 +32,7 @@ pub fn moving_force_deflection(beam: &Beam, p: f64, v: f64, x: f64, t: f64) -> f
             scale / (w * w - big * big) * ((big * t).sin() - big / w * (w * t).sin())
         };
     }
-    beam.combine(x, &q)
+    q
 }
 
 /// Static deflection (m, down) at `x` under a force `p` at `a`, by the modal sum with the

@@ -28,7 +28,7 @@ impl ModalDeck for Beam {
     }
 
     fn monitor_point(&self) -> (f64, f64) {
-        (self.params().x_mon, 0.0)
+        (self.params().monitor_x(), 0.0)
     }
 
     /// A beam has one rigidity: `EI` (N·m²) stands as `Dx` (a 1 m wide strip), the rest 0.
@@ -53,5 +53,17 @@ impl ModalDeck for Beam {
 
     fn combine(&self, _: &mut (), x: f64, _y: f64, c: &[f64]) -> f64 {
         Beam::combine(self, x, c)
+    }
+
+    fn on_deck(&self, x: f64, _y: f64) -> bool {
+        (0.0..=self.params().length()).contains(&x)
+    }
+
+    fn supports(&self) -> Vec<f64> {
+        Beam::supports(self)
+    }
+
+    fn section_modes(&self, x: f64, moment: &mut [f64], shear: &mut [f64]) {
+        Beam::section_modes(self, x, moment, shear);
     }
 }

@@ -80,6 +80,21 @@ pub trait ModalDeck: Debug + Clone + Send + 'static {
     /// `Σ_k c[k] φ_k(x, y)`; zero off the deck.
     fn combine(&self, eval: &mut Self::Evaluator, x: f64, y: f64, c: &[f64]) -> f64;
 
+    /// Whether `(x, y)` is on the deck: a load there acts on it (every `φ_k` is 0 elsewhere).
+    fn on_deck(&self, x: f64, y: f64) -> bool;
+
+    /// The line supports across the whole width, positions along the span (m): ascending,
+    /// the first at 0 and the last at the deck's length (`[0, a]` for a deck on two
+    /// abutments, interior piers between). The static load effects are those of a beam of
+    /// constant `EI` on these supports ([`crate::statics`]).
+    fn supports(&self) -> Vec<f64>;
+
+    /// The whole cross-section's bending moment (N·m, sagging +) and shear force (N, `dM/dx`)
+    /// at `x` of each mode shape, `moment[k]`, `shear[k]` (set-up, not the step): the internal
+    /// forces of the deck deflected as `φ_k`, i.e. the static effects of its elastic forces
+    /// `K φ_k = ω_k² M φ_k`.
+    fn section_modes(&self, x: f64, moment: &mut [f64], shear: &mut [f64]);
+
     /// Natural frequencies `ω_k / 2π` (Hz), in the order of the modes.
     fn frequencies_hz(&self) -> Vec<f64> {
         (0..self.mode_count())
@@ -155,6 +170,18 @@ impl<D: ModalDeck + Sync> ModalDeck for std::sync::Arc<D> {
 
     fn combine(&self, eval: &mut Self::Evaluator, x: f64, y: f64, c: &[f64]) -> f64 {
         (**self).combine(eval, x, y, c)
+    }
+
+    fn on_deck(&self, x: f64, y: f64) -> bool {
+        (**self).on_deck(x, y)
+    }
+
+    fn supports(&self) -> Vec<f64> {
+        (**self).supports()
+    }
+
+    fn section_modes(&self, x: f64, moment: &mut [f64], shear: &mut [f64]) {
+        (**self).section_modes(x, moment, shear);
     }
 
     fn frequencies_hz(&self) -> Vec<f64> {

@@ -35,6 +35,16 @@
 //!     fn combine(&self, _: &mut (), x: f64, _y: f64, c: &[f64]) -> f64 {
 //!         if (0.0..=10.0).contains(&x) { c[0] * (std::f64::consts::PI * x / 10.0).sin() } else { 0.0 }
 //!     }
+//!     fn on_deck(&self, x: f64, _y: f64) -> bool { (0.0..=10.0).contains(&x) }
+//!     fn supports(&self) -> Vec<f64> { vec![0.0, 10.0] }
+//!     fn section_modes(&self, x: f64, moment: &mut [f64], shear: &mut [f64]) {
+//!         // The internal forces of φ = sin(kx): M = EI k² sin(kx), V = dM/dx, with
+//!         // EI = ω² m / k⁴ and m = 2M/L = 0.2 kg/m.
+//!         let k = std::f64::consts::PI / 10.0;
+//!         let ei = 400.0 * 0.2 / k.powi(4);
+//!         moment[0] = ei * k * k * (k * x).sin();
+//!         shear[0] = ei * k * k * k * (k * x).cos();
+//!     }
 //! }
 //! let mut solver = MovingLoadSolver::new(Beam, 1e-3)?;
 //! let at = |i: usize| [PointLoad { x: 0.01 * i as f64, y: 0.0, force: 1.0 }];
@@ -47,8 +57,11 @@
 #![forbid(unsafe_code)]
 
 mod deck;
+pub mod effects;
 mod moving_load;
+pub mod statics;
 
 pub use deck::{ModalDeck, PointLoad, Rigidities};
+pub use effects::{EffectPoint, Effects};
 pub use modal::ModalError;
 pub use moving_load::MovingLoadSolver;

@@ -13,6 +13,8 @@
 //! a step.
 
 use crate::deck::{ModalDeck, PointLoad};
+use crate::effects::{EffectPoint, EffectScratch, Effects, dot, static_effects};
+use crate::statics::Supports;
 use modal::{ModalError, ModalPropagator, ModalState, ModeDynamics};
 
 /// Loads remembered for the first-order hold without reallocating.
@@ -33,6 +35,9 @@ pub struct MovingLoadSolver<D: ModalDeck> {
     last_end_valid: bool,
     monitor_phi: Vec<f64>,
     scratch: Vec<f64>,
+    omega: Vec<f64>,
+    supports: Supports,
+    effect_scratch: EffectScratch,
 }
 
 impl<D: ModalDeck> MovingLoadSolver<D> {
@@ -54,6 +59,8 @@ impl<D: ModalDeck> MovingLoadSolver<D> {
         let (xm, ym) = deck.monitor_point();
         let mut monitor_phi = vec![0.0; n];
         deck.mode_values(&mut eval, xm, ym, &mut monitor_phi);
+        let omega = (0..n).map(|k| deck.omega(k)).collect();
+        let supports = Supports::new(&deck.supports());
         Ok(Self {
             inv_stiff: (0..n)
                 .map(|k| 1.0 / (deck.modal_mass(k) * deck.omega(k) * deck.omega(k)))
@@ -69,6 +76,9 @@ impl<D: ModalDeck> MovingLoadSolver<D> {
             last_end_valid: false,
             monitor_phi,
             scratch: vec![0.0; n],
+            omega,
+            supports,
+            effect_scratch: EffectScratch::new(n),
         })
     }
 
@@ -235,6 +245,46 @@ impl<D: ModalDeck> MovingLoadSolver<D> {
         let (deck, eval, w) = (&self.deck, &mut self.eval, &self.inv_stiff);
         Self::sum_forces(deck, eval, Some(w), loads, &mut self.scratch);
         self.deck.combine(&mut self.eval, x, y, &self.scratch)
+    }
+
+    /// The deck's supports, for the static part of the load effects.
+    pub fn supports(&self) -> &Supports {
+        &self.supports
+    }
+
+    /// A point where [`Self::effects`] are wanted: `(x, y)` (m) with its modal coefficients
+    /// (set-up: allocates). Every effect is 0 at a point off the deck but the static moment
+    /// and shear, which are those of its section `x`.
+    pub fn effect_point(&mut self, x: f64, y: f64) -> EffectPoint {
+        EffectPoint::new(&self.deck, &mut self.eval, &self.supports, x, y)
+    }
+
+    /// The load effects now at each of `points` into `out`, the loads being `loads` (those in
+    /// effect now: the static part and the quasi-static modal part are theirs). The moment
+    /// and the shear by the mode-acceleration method (module [`crate::effects`]). No
+    /// allocation.
+    ///
+    /// # Panics
+    /// If `out` is shorter than `points`.
+    pub fn effects(&mut self, loads: &[PointLoad], points: &[EffectPoint], out: &mut [Effects]) {
+        assert!(out.len() >= points.len(), "room for every point's effects");
+        let zeta = self.deck.zeta();
+        let s = &mut self.effect_scratch;
+        Self::sum_forces(&self.deck, &mut self.eval, None, loads, &mut s.force);
+        for k in 0..self.omega.len() {
+            let (w, f) = (self.omega[k], s.force[k]);
+            let (q, v) = (self.state.q[k], self.state.v[k]);
+            s.dynamic[k] = q - f / (w * w);
+            s.accel[k] = f - 2.0 * zeta * w * v - w * w * q;
+        }
+        static_effects(&self.deck, &self.supports, loads, points, out);
+        for (p, o) in points.iter().zip(out.iter_mut()) {
+            o.w = dot(&p.phi, &self.state.q);
+            o.accel = dot(&p.phi, &s.accel);
+            o.moment += dot(&p.moment, &s.dynamic);
+            o.shear += dot(&p.shear, &s.dynamic);
+            o.moment_per_width = dot(&p.per_width, &self.state.q);
+        }
     }
 }
 

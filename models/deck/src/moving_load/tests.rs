@@ -61,6 +61,21 @@ impl ModalDeck for Beam {
             .map(|k| c[k] * ((k + 1) as f64 * PI * x / SPAN).sin())
             .sum()
     }
+    fn on_deck(&self, x: f64, _: f64) -> bool {
+        (0.0..=SPAN).contains(&x)
+    }
+    fn supports(&self) -> Vec<f64> {
+        vec![0.0, SPAN]
+    }
+    fn section_modes(&self, x: f64, moment: &mut [f64], shear: &mut [f64]) {
+        // ω_k² M_k (L/kπ)² · (2/L) sin: the static moment of the mode's inertia load.
+        for k in 0..2 {
+            let kk = (k + 1) as f64 * PI / SPAN;
+            let scale = self.omega(k).powi(2) * self.modal_mass(k) * 2.0 / SPAN;
+            moment[k] = scale / (kk * kk) * (kk * x).sin();
+            shear[k] = scale / kk * (kk * x).cos();
+        }
+    }
 }
 
 fn load(t: f64) -> PointLoad {

@@ -1,18 +1,25 @@
-//! The `bridge_beam` unit: a simply supported Euler–Bernoulli beam (`bridge-beam-model`)
-//! under up to ten moving loads, stepped by the decks' one moving-load solver
+//! The `bridge_beam` unit: an Euler–Bernoulli beam of one to three spans (`bridge-beam-model`)
+//! under up to forty moving loads, stepped by the decks' one moving-load solver
 //! (`deck_model::MovingLoadSolver`).
 //!
-//! Its parameters are the beam's own (`L`, `EI`, `m`, `zeta`, `modes`, `x_mon`), not the plate
-//! rows of `deck_unit::DeckUnit`; its loads, outputs, hold, state and life cycle are the deck
-//! units' own, `deck_unit::ModalLoads`: loads held over each step (zero-order hold, exact modal
-//! propagation), ten load slots of which an unconnected one (0 N at x = 0) costs nothing, the
-//! modal state as the FMU state, the beam rebuilt from the parameters after a state is read
-//! back. `y[i]` is accepted and not read, so the unit swaps with `bridge_plate` and
-//! `bridge_fe` in a system file.
+//! Its parameters are the beam's own (`L`, `EI`, `m`, `zeta`, `modes`, `x_mon`, `spans`, `L2`,
+//! `L3`), not the plate rows of `deck_unit::DeckUnit`; its loads, outputs, load effects, hold,
+//! state and life cycle are the deck units' own, `deck_unit::ModalLoads`: loads held over each
+//! step (zero-order hold, exact modal propagation), forty load slots of which an unconnected
+//! one (0 N at x = 0) costs nothing, the modal state as the FMU state, the beam rebuilt from the
+//! parameters after a state is read back. `y[i]` and `y_sec[i]` are accepted and not read, so
+//! the unit swaps with `bridge_plate` and `bridge_fe` in a system file.
+//!
+//! - **Spans.** `spans = 1` is the simply supported span `[0, L]`; 2 or 3 spans are continuous
+//!   over interior supports at `L` and `L + L2` (`L3` the third), positions along the whole
+//!   length; `L2`, `L3` are read only when their span exists.
+//! - **Monitor.** `x_mon` starts at −1: a negative `x_mon` means midspan of the first span,
+//!   `L/2`, whatever `L` is set to (the beam's old start value 12.5 m was the default beam's
+//!   midspan, so its systems read the same point); any other value must lie on the beam.
 #![forbid(unsafe_code)]
 
 use bridge_beam_model::{Beam, BeamParams};
-use deck_unit::{HasModalLoads, LoadTexts, ModalLoads, count, load_rows};
+use deck_unit::{HasModalLoads, LoadTexts, ModalLoads, count, effect_rows, load_rows};
 use serde::{Deserialize, Serialize};
 use unit_api::{CoSimModel, Context, Experiment, ModelError, Phase, StepOutcome, VarTable};
 
@@ -23,6 +30,8 @@ pub struct BridgeBeamUnit {
     pub params: BeamParams,
     /// `modes` as set (an Integer; checked at initialization).
     pub modes: i32,
+    /// `spans` as set (an Integer; checked at initialization).
+    pub spans: i32,
     /// Loads, outputs and the modal state.
     pub modal: ModalLoads<Beam>,
 }
@@ -30,20 +39,27 @@ pub struct BridgeBeamUnit {
 impl Default for BridgeBeamUnit {
     /// The beam of the moving-sprung-mass benchmark ([`BeamParams::default`]).
     fn default() -> Self {
-        let params = BeamParams::default();
+        let params = BeamParams {
+            x_mon: -1.0,
+            ..BeamParams::default()
+        };
         Self {
             modes: params.modes as i32,
+            spans: params.spans as i32,
             params,
             modal: ModalLoads::default(),
         }
     }
 }
 
-/// The beam the FMI values `params` and `modes` describe; an error names the bad variable.
-fn beam_of(params: &BeamParams, modes: i32) -> Result<Beam, ModelError> {
+/// The beam the FMI values `params`, `modes` and `spans` describe; an error names the bad
+/// variable.
+fn beam_of(params: &BeamParams, modes: i32, spans: i32) -> Result<Beam, ModelError> {
     let modes = count("modes", f64::from(modes))?;
+    let spans = count("spans", f64::from(spans))?;
     Ok(Beam::new(BeamParams {
         modes,
+        spans,
         ..params.clone()
     })?)
 }
@@ -54,7 +70,7 @@ impl BridgeBeamUnit {
     /// # Errors
     /// A bad parameter.
     pub fn beam(&self) -> Result<Beam, ModelError> {
-        beam_of(&self.params, self.modes)
+        beam_of(&self.params, self.modes, self.spans)
     }
 }
 
@@ -72,7 +88,7 @@ impl HasModalLoads for BridgeBeamUnit {
 
 impl CoSimModel for BridgeBeamUnit {
     const NAME: &'static str = "bridge_beam";
-    const DESCRIPTION: &'static str = "Simply supported Euler-Bernoulli beam by its exact modes under up to ten moving loads (y ignored), exact modal stepping";
+    const DESCRIPTION: &'static str = "Euler-Bernoulli beam of 1 to 3 spans (simply supported ends, continuous over interior supports) by its exact modes under up to forty moving loads (y ignored), exact modal stepping";
     const DEFAULT_EXPERIMENT: Experiment = Experiment {
         start_time: 0.0,
         stop_time: 1.0,
@@ -87,16 +103,20 @@ impl CoSimModel for BridgeBeamUnit {
             .parameter("m", "kg/m", "Mass per length", |m, _| m.params.m, |m, _, v| m.params.m = v)
             .parameter("zeta", "", "Modal damping ratio of every mode, in [0, 1)", |m, _| m.params.zeta, |m, _, v| m.params.zeta = v)
             .integer_parameter("modes", "Number of modes kept (sin(n pi x / L), n = 1..modes)", |m, _| m.modes, |m, _, v| m.modes = v)
-            .parameter("x_mon", "m", "Monitor point along the span (default midspan of the default beam)", |m, _| m.params.x_mon, |m, _, v| m.params.x_mon = v)
+            .parameter("x_mon", "m", "Monitor point along the beam (negative: midspan of the first span, L/2)", |m, _| m.params.x_mon, |m, _, v| m.params.x_mon = v)
+            .integer_parameter("spans", "Number of spans, 1 to 3 (continuous over interior supports at L and L + L2)", |m, _| m.spans, |m, _, v| m.spans = v)
+            .parameter("L2", "m", "Length of the second span (spans >= 2)", |m, _| m.params.l2, |m, _, v| m.params.l2 = v)
+            .parameter("L3", "m", "Length of the third span (spans = 3)", |m, _| m.params.l3, |m, _, v| m.params.l3 = v)
             ;
-        load_rows(table, &LoadTexts {
+        let table = load_rows(table, &LoadTexts {
             force: "Load (down), held over the communication step; 0 when unconnected",
-            x: "Load position along the span (off the beam outside [0, L])",
+            x: "Load position along the beam (off the beam outside [0, L + L2 + L3])",
             y: "Load position across (not read: kept so the beam swaps with the decks)",
             w: "Deflection under the load (down; 0 off the beam)",
             w_mon: "Deflection at the monitor point (down)",
-            f: "Natural frequencies (n pi / L)^2 sqrt(EI/m) / (2 pi) of the modes kept; 0 beyond them",
-        })
+            f: "Natural frequencies beta^2 sqrt(EI/m) / (2 pi) of the modes kept (one span: beta = n pi / L); 0 beyond them",
+        });
+        effect_rows(table, false)
     }
 
     fn initialize(&mut self, _ctx: &mut Context<'_>, start_time: f64) -> Result<(), ModelError> {
@@ -112,9 +132,10 @@ impl CoSimModel for BridgeBeamUnit {
         let Self {
             params,
             modes,
+            spans,
             modal,
         } = self;
-        modal.update_outputs(|| beam_of(params, *modes))
+        modal.update_outputs(|| beam_of(params, *modes, *spans))
     }
 
     fn do_step(
@@ -126,9 +147,10 @@ impl CoSimModel for BridgeBeamUnit {
         let Self {
             params,
             modes,
+            spans,
             modal,
         } = self;
-        modal.do_step(step, || beam_of(params, *modes))
+        modal.do_step(step, || beam_of(params, *modes, *spans))
     }
 }
 

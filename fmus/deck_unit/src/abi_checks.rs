@@ -123,13 +123,22 @@ pub fn description_is_legal_and_starts_from_the_model_defaults(
         start("allow_negative_twist"),
         Some(StartValue::Boolean(false))
     );
-    for name in ["F[6]", "x[6]", "y[6]", "F[10]", "x[10]", "y[10]"] {
+    for name in [
+        "F[6]", "x[6]", "y[6]", "F[40]", "x[40]", "y[40]", "y_sec[5]",
+    ] {
         assert_eq!(start(name), Some(StartValue::Real(0.0)), "{name}");
     }
-    for name in ["w[1]", "w[6]", "w[10]", "w_mon", "f[1]", "f[10]", "Dxy"] {
+    for name in ["x_sec[1]", "x_sec[5]"] {
+        assert_eq!(start(name), Some(StartValue::Real(-1.0)), "{name} unused");
+    }
+    for name in [
+        "w[1]", "w[6]", "w[40]", "w_mon", "f[1]", "f[10]", "Dxy", "M_mon", "V_mon", "a_mon",
+        "m_mon", "w_sec[1]", "M_sec[5]", "V_sec[3]", "a_sec[2]",
+    ] {
         assert_eq!(start(name), None, "{name} is calculated");
     }
-    assert!(md.variable("f[11]").is_none() && md.variable("w[11]").is_none());
+    assert!(md.variable("f[11]").is_none() && md.variable("w[41]").is_none());
+    assert!(md.variable("x_sec[6]").is_none() && md.variable("M_sec[6]").is_none());
 }
 
 /// Initialized with `integers`, the unit reports `deck`'s ten lowest frequencies and its `Dxy`

@@ -1,11 +1,13 @@
-//! The adapter every deck unit shares: a modal deck under up to ten moving loads.
+//! The adapter every deck unit shares: a modal deck under up to forty moving loads.
 //!
 //! `bridge_plate` and `bridge_fe` are the same unit over two deck models, so their variable
 //! table, life cycle and FMU state are written once here, generic over a [`DeckKind`]: the
 //! parameters every deck reads (the rows of `bridge_plate_model::PARAMS`, in their order, so
 //! the value references of a system file stay), then the rows a deck adds
-//! ([`DeckKind::extra_rows`]), the loads `F[1..10]`, `x[1..10]`, `y[1..10]`, the outputs
-//! `w[1..10]`, `w_mon` and the calculated `f[1..10]`, `Dxy`. A cdylib instantiates
+//! ([`DeckKind::extra_rows`]), the loads `F[1..40]`, `x[1..40]`, `y[1..40]`, the outputs
+//! `w[1..40]`, `w_mon` and the calculated `f[1..10]`, `Dxy`, then the load effects (module
+//! [`effects`]: `x_sec`, `y_sec`, `M_mon`, `V_mon`, `a_mon`, `m_mon`, `w_sec`, `M_sec`, `V_sec`,
+//! `a_sec`). A cdylib instantiates
 //! [`DeckUnit`] with its kind and exports it; the kind only builds its deck. The loads, the
 //! outputs, the modal state and their life cycle are [`ModalLoads`] (module [`modal_loads`]),
 //! which `bridge_beam` builds on too with its own parameters.
@@ -19,9 +21,14 @@
 //!   instead: forces and positions move linearly to `u + u̇·h`, the modal force is linear
 //!   between its values at the two ends (second order in `h`), and the outputs at the end of
 //!   the step are those at the moved loads. `w[i]` and `w_mon` have first derivatives.
-//! - **Loads.** Ten load slots; a vehicle wires the wheels it has. An unconnected load keeps its
-//!   start values (0 N at x = y = 0, on the support line): it adds no modal force, its `w` is 0,
-//!   and it costs one comparison per step.
+//! - **Loads.** Forty load slots (four five-axle trucks); vehicles wire the wheels they have.
+//!   An unconnected load keeps its start values (0 N at x = y = 0, on the support line): it adds
+//!   no modal force, its `w` is 0, and it costs one comparison per step; a load of 0 N adds no
+//!   modal force and no static effect, and one off the deck reads `w = 0` without evaluating a
+//!   mode. FMI 3.0 builds expose the same scalars `F[1]` … `F[40]` as FMI 2.0, not arrays
+//!   sized by a structural parameter: the two builds keep one variable table and the same
+//!   value references, a system file wires either the same way, and a tool that does not
+//!   handle FMI 3.0 arrays (fmpy's SSP runner, libcosim) still connects them.
 //! - **Checks.** The parameters are the model's own [`PlateParams`], validated by
 //!   `PlateParams::validate` (monitor point on the deck, finite values, the twist rule); an
 //!   error names the FMI variable and its value.
@@ -45,12 +52,14 @@ use unit_api::{CoSimModel, Context, DerivativeOf, Experiment, ModelError, Phase,
 
 #[cfg(feature = "abi-checks")]
 pub mod abi_checks;
+pub mod effects;
 pub mod modal_loads;
 
+pub use effects::{SECTIONS, effect_rows};
 pub use modal_loads::{HasModalLoads, LoadTexts, ModalLoads, load_rows};
 
 /// Number of load slots of every deck unit.
-pub const LOADS: usize = 10;
+pub const LOADS: usize = 40;
 /// Number of natural frequencies reported.
 pub const FREQUENCIES: usize = 10;
 /// Number of deck parameter rows (`bridge_plate_model::PARAMS`).
@@ -236,7 +245,7 @@ impl<K: DeckKind> CoSimModel for DeckUnit<K> {
                 |m, _| m.deck[ALLOW_NEGATIVE_TWIST] != 0.0,
                 |m, _, v| m.deck[ALLOW_NEGATIVE_TWIST] = f64::from(u8::from(v)));
         assert_eq!(ALLOW_NEGATIVE_TWIST + 1, DECK_PARAMS, "every deck parameter has its row");
-        load_rows(K::extra_rows(table), &LoadTexts {
+        let table = load_rows(K::extra_rows(table), &LoadTexts {
             force: "Load (down), held over the communication step (linear with an input derivative); 0 when unconnected",
             x: "Load position along the span (off the deck outside [0, a])",
             y: "Load position across the deck from the centre line (off the deck beyond +-b/2)",
@@ -244,7 +253,8 @@ impl<K: DeckKind> CoSimModel for DeckUnit<K> {
             w_mon: "Deck deflection at the monitor point (down)",
             f: "Natural frequencies of the modes kept, ascending; 0 beyond the modes kept",
         })
-        .calculated_parameters("Dxy", 0, "N.m", "Twisting rigidity Dxy = (H - D1)/2 of the plate rigidities", |m, _| m.dxy)
+        .calculated_parameters("Dxy", 0, "N.m", "Twisting rigidity Dxy = (H - D1)/2 of the plate rigidities", |m, _| m.dxy);
+        effect_rows(table, true)
     }
 
     fn initialize(&mut self, _ctx: &mut Context<'_>, start_time: f64) -> Result<(), ModelError> {

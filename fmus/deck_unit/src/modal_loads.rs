@@ -1,6 +1,7 @@
-//! The life cycle every unit over a modal deck shares, whatever its parameters: ten held point
-//! loads in, the deflections under them and at a monitor point out, the natural frequencies
-//! as calculated parameters, and the modal state as the FMU state.
+//! The life cycle every unit over a modal deck shares, whatever its parameters: forty held point
+//! loads in, the deflections under them and at a monitor point out, the load effects at the
+//! monitor point and at up to five sections (module [`crate::effects`]), the natural
+//! frequencies as calculated parameters, and the modal state as the FMU state.
 //!
 //! [`ModalLoads`] holds the loads, the outputs and the state; its methods are the unit's
 //! initialization, output update and step, given the deck (or, after an FMU state was read back
@@ -8,10 +9,11 @@
 //! unit's table. [`crate::DeckUnit`] (`bridge_plate`, `bridge_fe`) and `bridge_beam` are built
 //! on it; they differ only in their parameters and how those make a deck.
 
-use deck_model::{ModalDeck, MovingLoadSolver, PointLoad};
+use deck_model::{EffectPoint, Effects, ModalDeck, MovingLoadSolver, PointLoad};
 use serde::{Deserialize, Serialize};
 use unit_api::{DerivativeOf, ModelError, StepOutcome, VarTable};
 
+use crate::effects::{LoadEffects, Sections, fixed};
 use crate::{FREQUENCIES, LOADS};
 
 /// Step the propagator is first built for (s); the first `fmi2DoStep` sets the real one.
@@ -26,24 +28,35 @@ fn modal_error(error: deck_model::ModalError) -> ModelError {
 #[serde(bound = "")]
 pub struct ModalLoads<D: ModalDeck> {
     /// Load forces (N, down).
+    #[serde(with = "fixed")]
     pub force: [f64; LOADS],
     /// Load positions along the span (m).
+    #[serde(with = "fixed")]
     pub x: [f64; LOADS],
     /// Load positions across the deck (m).
+    #[serde(with = "fixed")]
     pub y: [f64; LOADS],
     /// Time derivatives of the loads set by the master (N/s): the forces change linearly over
     /// the step; zero (the hold) unless set.
+    #[serde(with = "fixed")]
     pub force_rate: [f64; LOADS],
     /// Time derivatives of the load positions along the span (m/s).
+    #[serde(with = "fixed")]
     pub x_rate: [f64; LOADS],
     /// Time derivatives of the load positions across the deck (m/s).
+    #[serde(with = "fixed")]
     pub y_rate: [f64; LOADS],
     /// Deflection under each load (m, down).
+    #[serde(with = "fixed")]
     pub w: [f64; LOADS],
     /// Deflection at the monitor point (m, down).
     pub w_mon: f64,
     /// Lowest natural frequencies (Hz), 0 beyond the modes kept.
     pub f: [f64; FREQUENCIES],
+    /// The sections where load effects are wanted (parameters).
+    pub sections: Sections,
+    /// The load effects at the monitor point and the sections (outputs).
+    pub effects: LoadEffects,
     /// Modal displacements, the serialized copy of the solver's.
     q: Vec<f64>,
     /// Modal velocities, the serialized copy of the solver's.
@@ -53,6 +66,13 @@ pub struct ModalLoads<D: ModalDeck> {
     /// Deck, modes and propagator: a pure function of the parameters, rebuilt on demand.
     #[serde(skip)]
     solver: Option<Box<MovingLoadSolver<D>>>,
+    /// The monitor point and the sections in use, with their modal coefficients (rebuilt
+    /// with the solver).
+    #[serde(skip)]
+    points: Vec<EffectPoint>,
+    /// The effects at `points`, working memory of the output update.
+    #[serde(skip)]
+    values: Vec<Effects>,
 }
 
 impl<D: ModalDeck> Default for ModalLoads<D> {
@@ -68,10 +88,14 @@ impl<D: ModalDeck> Default for ModalLoads<D> {
             w: [0.0; LOADS],
             w_mon: 0.0,
             f: [0.0; FREQUENCIES],
+            sections: Sections::default(),
+            effects: LoadEffects::default(),
             q: Vec::new(),
             v: Vec::new(),
             time: 0.0,
             solver: None,
+            points: Vec::new(),
+            values: Vec::new(),
         }
     }
 }
@@ -157,9 +181,12 @@ impl<D: ModalDeck> ModalLoads<D> {
     ) -> Result<(), ModelError> {
         self.solver = None;
         let deck = deck?;
+        self.sections.check(&deck)?;
         let frequencies = deck.frequencies_hz();
         self.f = std::array::from_fn(|k| frequencies.get(k).copied().unwrap_or(0.0));
-        let solver = MovingLoadSolver::new(deck, FIRST_STEP).map_err(modal_error)?;
+        let mut solver = MovingLoadSolver::new(deck, FIRST_STEP).map_err(modal_error)?;
+        self.points = self.sections.points(&mut solver);
+        self.values = vec![Effects::default(); self.points.len()];
         self.q = solver.state().q.clone();
         self.v = solver.state().v.clone();
         self.time = start_time;
@@ -185,6 +212,9 @@ impl<D: ModalDeck> ModalLoads<D> {
                 )));
             }
             solver.set_state(&self.q, &self.v, self.time);
+            self.sections.check(solver.deck())?;
+            self.points = self.sections.points(&mut solver);
+            self.values = vec![Effects::default(); self.points.len()];
             self.solver = Some(Box::new(solver));
         }
         Ok(self.solver.as_deref_mut().expect("just built"))
@@ -201,11 +231,13 @@ impl<D: ModalDeck> ModalLoads<D> {
     ) -> Result<(), ModelError> {
         let loads = self.loads();
         let mut w = [0.0; LOADS];
-        let solver = self.solver(rebuild)?;
+        self.solver(rebuild)?;
+        let solver = self.solver.as_deref_mut().expect("built above");
         solver.deflections_under(&loads, &mut w);
-        let w_mon = solver.monitor_deflection();
+        self.w_mon = solver.monitor_deflection();
         self.w = w;
-        self.w_mon = w_mon;
+        solver.effects(&loads, &self.points, &mut self.values);
+        self.effects.set(&self.sections, &self.values);
         Ok(())
     }
 
@@ -272,8 +304,8 @@ pub struct LoadTexts {
     pub f: &'static str,
 }
 
-/// The rows of the loads, in this order: inputs `F[1..10]` (N), `x[1..10]`, `y[1..10]` (m);
-/// outputs `w[1..10]`, `w_mon` (m); calculated `f[1..10]` (Hz).
+/// The rows of the loads, in this order: inputs `F[1..40]` (N), `x[1..40]`, `y[1..40]` (m);
+/// outputs `w[1..40]`, `w_mon` (m); calculated `f[1..10]` (Hz).
 #[rustfmt::skip]
 pub fn load_rows<M: HasModalLoads>(table: VarTable<M>, texts: &LoadTexts) -> VarTable<M> {
     table

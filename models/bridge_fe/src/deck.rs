@@ -43,6 +43,10 @@ pub struct FeDeck {
     modes: Vec<FeMode>,
     /// Bending DOF values of every mode: `[(4·node + d)·modes + k]`, zero where constrained.
     shapes: Vec<f64>,
+    /// The elastic nodal forces `K φ_k` summed over each node line `x = i·hx`: vertical
+    /// forces `[i·modes + k]` (N) and moments conjugate to `w_x` (N·m).
+    line_force: Vec<f64>,
+    line_moment: Vec<f64>,
     iterations: usize,
 }
 
@@ -107,6 +111,23 @@ impl FeDeck {
                 }
             }
         }
+        let columns = mesh.nx() + 1;
+        let (mut line_force, mut line_moment) = (vec![0.0; columns * nm], vec![0.0; columns * nm]);
+        let mut elastic = vec![0.0; mesh.equation_count()];
+        for kk in 0..nm {
+            k.mul_vec(pairs.vector(kk), &mut elastic);
+            for i in 0..columns {
+                for j in 0..=mesh.ny() {
+                    let node = mesh.node(i, j);
+                    if let Some(e) = mesh.equation(node, 0) {
+                        line_force[i * nm + kk] += elastic[e];
+                    }
+                    if let Some(e) = mesh.equation(node, 1) {
+                        line_moment[i * nm + kk] += elastic[e];
+                    }
+                }
+            }
+        }
         Ok(Self {
             params,
             rigidities,
@@ -116,6 +137,8 @@ impl FeDeck {
             k_factor,
             modes,
             shapes,
+            line_force,
+            line_moment,
             iterations: pairs.iterations,
         })
     }
@@ -316,6 +339,47 @@ impl ModalDeck for FeDeck {
 
     fn combine(&self, _: &mut (), x: f64, y: f64, c: &[f64]) -> f64 {
         self.combine_modes(x, y, c)
+    }
+
+    fn on_deck(&self, x: f64, y: f64) -> bool {
+        self.mesh.locate(x, y).is_some()
+    }
+
+    fn supports(&self) -> Vec<f64> {
+        vec![0.0, self.mesh.a()]
+    }
+
+    /// The section moment and shear of the elastic nodal forces `K φ_k` of every mode, by
+    /// the equilibrium of the simply supported span: each node line's vertical force `F_i`
+    /// and moment `C_i` (conjugate to `w_x`) act through the beam influence lines,
+    /// `M = Σ F_i G_M(x, x_i) + C_i ∂G_M/∂x_i`, `V = Σ F_i G_V(x, x_i) − C_i / a`, a node line
+    /// on the section taking the mean of the two sides. The nodal forces stand for a
+    /// distributed load, so between node lines the shear is that of the lumped forces
+    /// (an error of order `hx/a` in the dynamic part only); the membrane forces of model 2
+    /// do no work in these influence lines and are left out.
+    fn section_modes(&self, x: f64, moment: &mut [f64], shear: &mut [f64]) {
+        let (a, nm, hx) = (self.mesh.a(), self.modes.len(), self.mesh.hx());
+        moment.fill(0.0);
+        shear.fill(0.0);
+        for i in 0..=self.mesh.nx() {
+            let xi = i as f64 * hx;
+            let left = (a - x) / a; // slope of G_M and value of G_V + x_i/a left of x
+            let (g_m, dg_m, g_v) = if (xi - x).abs() <= 1e-9 * a {
+                (xi * left, 0.5 * (left - x / a), 0.5 - xi / a)
+            } else if xi < x {
+                (xi * left, left, -xi / a)
+            } else {
+                (x * (a - xi) / a, -x / a, 1.0 - xi / a)
+            };
+            let (f, c) = (
+                &self.line_force[i * nm..(i + 1) * nm],
+                &self.line_moment[i * nm..(i + 1) * nm],
+            );
+            for k in 0..nm {
+                moment[k] += f[k] * g_m + c[k] * dg_m;
+                shear[k] += f[k] * g_v - c[k] / a;
+            }
+        }
     }
 
     fn frequencies_hz(&self) -> Vec<f64> {

@@ -189,6 +189,14 @@ impl Plate {
         [d[0], d[1] / b, d[2] / (b * b), d[3] / (b * b * b)]
     }
 
+    /// `∫ Y_k dy` across the width (m): the share of mode `k` in the whole cross-section's
+    /// moment and shear (0 for an antisymmetric mode).
+    pub fn lateral_integral(&self, k: usize) -> f64 {
+        let half_b = 0.5 * self.params.b;
+        GaussLegendre::new(POINTS)
+            .integrate(-half_b, half_b, 2 * PANELS, |y| self.shapes[k].value(y))
+    }
+
     /// Modal stiffness `∫∫ [Dx φ_xx² + 2 D1 φ_xx φ_yy + Dy φ_yy² + 4 Dxy φ_xy²] dA` by
     /// quadrature: a check on the shapes, since `K_k / M_k` must equal `ω_k²`.
     pub fn modal_stiffness(&self, k: usize) -> f64 {

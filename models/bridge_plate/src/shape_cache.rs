@@ -11,8 +11,9 @@ use crate::characteristic::LateralShape;
 use crate::modes::Plate;
 use deck_model::{ModalDeck, Rigidities};
 
-/// Lateral positions remembered at once (10 loads, monitor and a few spares).
-const SLOTS: usize = 16;
+/// Lateral positions remembered at once (40 loads, the monitor point and a few spares; the
+/// load-effect points are evaluated once, at set-up).
+const SLOTS: usize = 48;
 
 /// The plate's mode evaluator: lateral shapes cached per distinct `y`, span factors by
 /// recurrence.
@@ -156,6 +157,30 @@ impl ModalDeck for Plate {
 
     fn combine(&self, eval: &mut ShapeCache, x: f64, y: f64, c: &[f64]) -> f64 {
         eval.combine(x, y, c)
+    }
+
+    fn on_deck(&self, x: f64, y: f64) -> bool {
+        (0.0..=self.params().a).contains(&x) && y.abs() <= 0.5 * self.params().b
+    }
+
+    fn supports(&self) -> Vec<f64> {
+        vec![0.0, self.params().a]
+    }
+
+    /// `φ_k = Y_k(y) sin(mπx/a)` carries the elastic load `ω_k² ρh φ_k`; its whole-section
+    /// moment is `ω_k² ρh ∫Y_k dy · (a/mπ)² sin(mπx/a)` and its shear the derivative in `x`,
+    /// by the equilibrium of the simply supported span (exact for the Levy modes, whatever
+    /// `D1`: the section integral only sees the load).
+    fn section_modes(&self, x: f64, moment: &mut [f64], shear: &mut [f64]) {
+        let p = self.params();
+        for (k, info) in self.modes().iter().enumerate() {
+            let integral = self.lateral_integral(k);
+            let kx = info.m as f64 * std::f64::consts::PI / p.a;
+            let scale = info.omega.powi(2) * p.mass_per_area() * integral;
+            let (s, c) = (kx * x).sin_cos();
+            moment[k] = scale * s / (kx * kx);
+            shear[k] = scale * c / kx;
+        }
     }
 
     fn frequencies_hz(&self) -> Vec<f64> {

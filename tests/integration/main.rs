@@ -1,6 +1,7 @@
 //! The root integration-test binary: checks that span crates, through built `.fmu` files.
 
 mod hs20;
+mod load_effects;
 mod monolithic;
 mod packaged;
 mod vbi;

@@ -1,4 +1,4 @@
-//! The `bridge_fe` unit: the bridge deck by finite elements under up to ten moving loads.
+//! The `bridge_fe` unit: the bridge deck by finite elements under up to forty moving loads.
 //!
 //! The shared deck adapter `deck_unit` over `bridge-fe-model` (dissertation ch. VI), interchangeable with
 //! `bridge_plate`: the same parameters, inputs and outputs under the same names, units and start
@@ -159,7 +159,7 @@ impl DeckKind for FeMesh {
     type Deck = Arc<FeDeck>;
     type Params = FeParams;
     const NAME: &'static str = "bridge_fe";
-    const DESCRIPTION: &'static str = "Bridge deck by finite elements (orthotropic plate or T-beam slab with girders and diaphragms; x = 0, a simply supported; y = +-b/2 free) under up to ten moving loads, exact modal stepping";
+    const DESCRIPTION: &'static str = "Bridge deck by finite elements (orthotropic plate or T-beam slab with girders and diaphragms; x = 0, a simply supported; y = +-b/2 free) under up to forty moving loads, exact modal stepping";
     const USES_MODE_COUNTS: bool = false;
 
     fn note(name: &str) -> Option<&'static str> {

@@ -1,4 +1,4 @@
-//! The `bridge_plate` unit: an orthotropic Kirchhoff plate deck under up to ten moving loads.
+//! The `bridge_plate` unit: an orthotropic Kirchhoff plate deck under up to forty moving loads.
 //!
 //! The shared deck adapter `deck_unit` over `bridge-plate-model` (dissertation ch. V): x = 0 and x = a simply
 //! supported, y = ±b/2 free, Levy modes, exact modal time stepping. Initialization validates
@@ -39,7 +39,7 @@ impl DeckKind for LevyPlate {
     type Deck = Plate;
     type Params = PlateParams;
     const NAME: &'static str = "bridge_plate";
-    const DESCRIPTION: &'static str = "Orthotropic Kirchhoff plate deck (x = 0, a simply supported; y = +-b/2 free) under up to ten moving loads, Levy modes and exact modal stepping";
+    const DESCRIPTION: &'static str = "Orthotropic Kirchhoff plate deck (x = 0, a simply supported; y = +-b/2 free) under up to forty moving loads, Levy modes and exact modal stepping";
     const USES_MODE_COUNTS: bool = true;
 
     fn params(&self, deck: PlateParams) -> Result<PlateParams, ModelError> {

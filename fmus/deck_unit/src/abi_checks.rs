@@ -340,6 +340,9 @@ pub fn fmu_state_rollback_and_serialization_continue_bit_identically(
 pub fn stepping_and_reading_outputs_do_not_allocate<K: DeckKind>(mut unit: DeckUnit<K>) {
     alloc_count::counted();
     let mut ctx = Context::silent();
+    // Two sections in use, so the load effects are computed at three points.
+    unit.modal.sections.x[0] = 3.0;
+    unit.modal.sections.x[3] = 7.5;
     unit.initialize(&mut ctx, 0.0)
         .expect("the unit initializes");
     let h = 1e-3;

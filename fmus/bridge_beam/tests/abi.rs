@@ -66,7 +66,7 @@ fn a_held_load_settles_to_pl3_over_48ei_and_unused_loads_read_zero() {
         FMU.step(c, k as f64 * 1e-3, 1e-3);
     }
     let exact = p * 25f64.powi(3) / (48.0 * 2.943e10 * 2.9);
-    let w = FMU.real(c, &FMU.array("w", 10));
+    let w = FMU.real(c, &FMU.array("w", 40));
     let w_mon = FMU.real_by_name(c, &["w_mon"])[0];
     assert!(
         (w[2] / exact - 1.0).abs() < 1e-5 && (w_mon / exact - 1.0).abs() < 1e-5,
@@ -84,5 +84,44 @@ fn a_held_load_settles_to_pl3_over_48ei_and_unused_loads_read_zero() {
     FMU.step(c, 2.0, 1e-3);
     assert_eq!(FMU.real_by_name(c, &["w_mon"]), first);
     FMU.free_state(c, &mut saved);
+    FMU.free(c);
+}
+
+#[test]
+fn two_spans_report_the_support_moment_and_the_sections_through_fmi() {
+    // Two equal spans of 25 m, P held at mid-span 1 (heavily damped): M at the interior
+    // support (section 2) −3PL/32, under the load (the monitor point, by default midspan of
+    // span 1) 13PL/64, the end shear 13P/32 just right of x = 0 (section 1), unused sections 0.
+    let master = FMU.master();
+    let c = master.instantiate();
+    FMU.set_by_name(c, &["zeta", "x_sec[1]", "x_sec[2]"], &[0.5, 1e-9, 25.0]);
+    FMU.set_integer(c, "spans", 2);
+    FMU.initialize(c);
+    let (p, l) = (1e5, 25.0);
+    FMU.set_by_name(c, &["F[40]", "x[40]"], &[p, 12.5]);
+    for k in 0..3000 {
+        FMU.step(c, k as f64 * 1e-3, 1e-3);
+    }
+    let out = FMU.real_by_name(
+        c,
+        &["M_mon", "M_sec[2]", "V_sec[1]", "a_mon", "M_sec[3]", "w_sec[5]"],
+    );
+    let rel = |got: f64, want: f64| (got / want - 1.0).abs();
+    assert!(rel(out[0], 13.0 * p * l / 64.0) < 1e-9, "{out:?}");
+    assert!(rel(out[1], -3.0 * p * l / 32.0) < 1e-9, "{out:?}");
+    assert!(rel(out[2], 13.0 * p / 32.0) < 1e-6, "{out:?}");
+    assert!(out[3].abs() < 1e-6 && out[4] == 0.0 && out[5] == 0.0, "{out:?}");
+    FMU.free(c);
+}
+
+#[test]
+fn a_section_off_the_beam_is_refused_naming_it() {
+    let master = FMU.master();
+    let c = master.instantiate();
+    FMU.set_by_name(c, &["x_sec[4]"], &[30.0]);
+    FMU.enter_initialization(c);
+    assert_eq!(FMU.exit_initialization(c), fmi2Error);
+    let m = master.messages().join("\n");
+    assert!(m.contains("x_sec[4] = 30"), "{m}");
     FMU.free(c);
 }

@@ -104,13 +104,18 @@ fn two_spans_report_the_support_moment_and_the_sections_through_fmi() {
     }
     let out = FMU.real_by_name(
         c,
-        &["M_mon", "M_sec[2]", "V_sec[1]", "a_mon", "M_sec[3]", "w_sec[5]"],
+        &[
+            "M_mon", "M_sec[2]", "V_sec[1]", "a_mon", "M_sec[3]", "w_sec[5]",
+        ],
     );
     let rel = |got: f64, want: f64| (got / want - 1.0).abs();
     assert!(rel(out[0], 13.0 * p * l / 64.0) < 1e-9, "{out:?}");
     assert!(rel(out[1], -3.0 * p * l / 32.0) < 1e-9, "{out:?}");
     assert!(rel(out[2], 13.0 * p / 32.0) < 1e-6, "{out:?}");
-    assert!(out[3].abs() < 1e-6 && out[4] == 0.0 && out[5] == 0.0, "{out:?}");
+    assert!(
+        out[3].abs() < 1e-6 && out[4] == 0.0 && out[5] == 0.0,
+        "{out:?}"
+    );
     FMU.free(c);
 }
 

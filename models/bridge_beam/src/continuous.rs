@@ -195,6 +195,14 @@ impl SpanMode {
         (c[0] * b[0] + c[1] * b[1] + c[2] * b[2] + c[3] * b[3]) * self.beta.powi(order as i32)
     }
 
+    /// `φ(ξ)` in span `span` of length `l`: the value alone, for the step's loads.
+    #[inline]
+    pub fn value(&self, span: usize, l: f64, xi: f64) -> f64 {
+        let (s, c) = (self.beta * xi).sin_cos();
+        let k = &self.coefficients[span];
+        k[0] * s + k[1] * c + k[2] * (-self.beta * xi).exp() + k[3] * (-self.beta * (l - xi)).exp()
+    }
+
     /// Multiply every coefficient by `f`.
     pub fn scale(&mut self, f: f64) {
         for c in &mut self.coefficients {

@@ -153,9 +153,10 @@ impl BeamParams {
         [self.l, self.l2, self.l3][..self.spans.clamp(1, MAX_SPANS)].to_vec()
     }
 
-    /// Total length (m), the last support.
+    /// Total length (m), the last support (no allocation: read in the step).
     pub fn length(&self) -> f64 {
-        self.span_lengths().iter().sum()
+        let spans = self.spans.clamp(1, MAX_SPANS);
+        [self.l, self.l2, self.l3][..spans].iter().sum()
     }
 
     /// The monitor point (m): `x_mon`, or midspan of the first span when `x_mon` is negative.
@@ -325,7 +326,7 @@ impl Beam {
             if (0.0..=self.params.length()).contains(&x) {
                 let (i, xi) = c.locate(x);
                 for (k, mode) in c.modes.iter().enumerate() {
-                    each(k, mode.derivative(i, c.lengths[i], xi, 0));
+                    each(k, mode.value(i, c.lengths[i], xi));
                 }
             }
             return;

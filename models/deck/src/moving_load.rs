@@ -17,8 +17,8 @@ use crate::effects::{EffectPoint, EffectScratch, Effects, dot, static_effects};
 use crate::statics::Supports;
 use modal::{ModalError, ModalPropagator, ModalState, ModeDynamics};
 
-/// Loads remembered for the first-order hold without reallocating.
-const LOAD_CAPACITY: usize = 16;
+/// Loads remembered for the first-order hold without reallocating (the units' 40 and spares).
+const LOAD_CAPACITY: usize = 64;
 
 /// Time integration of a modal deck under moving point loads.
 #[derive(Debug, Clone)]
@@ -168,9 +168,16 @@ impl<D: ModalDeck> MovingLoadSolver<D> {
     /// [`ModalError::InvalidStep`] for an invalid `h`.
     pub fn step_constant(&mut self, h: f64, loads: &[PointLoad]) -> Result<(), ModalError> {
         self.propagator.set_step_size(h)?;
-        Self::sum_forces(&self.deck, &mut self.eval, None, loads, &mut self.p_start);
-        self.propagator.advance_zoh(&mut self.state, &self.p_start);
-        self.last_end_valid = false;
+        // The modal forces of the loads are kept with them: a load held over several steps,
+        // the next first-order-hold step starting from them and the load effects of the
+        // outputs reuse them (the same numbers: the same sum).
+        if !(self.last_end_valid && self.last_end.as_slice() == loads) {
+            Self::sum_forces(&self.deck, &mut self.eval, None, loads, &mut self.p_end);
+            self.last_end.clear();
+            self.last_end.extend_from_slice(loads);
+            self.last_end_valid = true;
+        }
+        self.propagator.advance_zoh(&mut self.state, &self.p_end);
         self.time += h;
         Ok(())
     }
@@ -270,7 +277,11 @@ impl<D: ModalDeck> MovingLoadSolver<D> {
         assert!(out.len() >= points.len(), "room for every point's effects");
         let zeta = self.deck.zeta();
         let s = &mut self.effect_scratch;
-        Self::sum_forces(&self.deck, &mut self.eval, None, loads, &mut s.force);
+        if self.last_end_valid && self.last_end.as_slice() == loads {
+            s.force.copy_from_slice(&self.p_end);
+        } else {
+            Self::sum_forces(&self.deck, &mut self.eval, None, loads, &mut s.force);
+        }
         for k in 0..self.omega.len() {
             let (w, f) = (self.omega[k], s.force[k]);
             let (q, v) = (self.state.q[k], self.state.v[k]);

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="bridge_beam" guid="{242cede0-3e53-a22e-546d-742e7974e765}" description="Simply supported Euler-Bernoulli beam by its exact modes under up to ten moving loads (y ignored), exact modal stepping" version="0.1.0" generationTool="bridge-cosim fmi2-export" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="bridge_beam" guid="{50ba95dd-366e-31c2-5129-57dcc005d531}" description="Euler-Bernoulli beam of 1 to 3 spans (simply supported ends, continuous over interior supports) by its exact modes under up to forty moving loads (y ignored), exact modal stepping" version="0.1.0" generationTool="bridge-cosim fmi2-export" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="bridge_beam" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="Hz">
@@ -7,6 +7,9 @@
     </Unit>
     <Unit name="N">
       <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
     </Unit>
     <Unit name="N.m2">
       <BaseUnit kg="1" m="3" s="-2"/>
@@ -16,6 +19,9 @@
     </Unit>
     <Unit name="m">
       <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
     </Unit>
   </UnitDefinitions>
   <LogCategories>
@@ -40,199 +46,773 @@
     <ScalarVariable name="modes" valueReference="4" description="Number of modes kept (sin(n pi x / L), n = 1..modes)" causality="parameter" variability="fixed" initial="exact">
       <Integer start="10"/>
     </ScalarVariable>
-    <ScalarVariable name="x_mon" valueReference="5" description="Monitor point along the span (default midspan of the default beam)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="12.5"/>
+    <ScalarVariable name="x_mon" valueReference="5" description="Monitor point along the beam (negative: midspan of the first span, L/2)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="-1"/>
     </ScalarVariable>
-    <ScalarVariable name="F[1]" valueReference="6" description="Load (down), held over the communication step; 0 when unconnected" causality="input" variability="continuous">
+    <ScalarVariable name="spans" valueReference="6" description="Number of spans, 1 to 3 (continuous over interior supports at L and L + L2)" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="L2" valueReference="7" description="Length of the second span (spans &gt;= 2)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="25"/>
+    </ScalarVariable>
+    <ScalarVariable name="L3" valueReference="8" description="Length of the third span (spans = 3)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="25"/>
+    </ScalarVariable>
+    <ScalarVariable name="F[1]" valueReference="9" description="Load (down), held over the communication step; 0 when unconnected" causality="input" variability="continuous">
       <Real unit="N" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="F[2]" valueReference="7" description="Load (down), held over the communication step; 0 when unconnected" causality="input" variability="continuous">
+    <ScalarVariable name="F[2]" valueReference="10" description="Load (down), held over the communication step; 0 when unconnected" causality="input" variability="continuous">
       <Real unit="N" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="F[3]" valueReference="8" description="Load (down), held over the communication step; 0 when unconnected" causality="input" variability="continuous">
+    <ScalarVariable name="F[3]" valueReference="11" description="Load (down), held over the communication step; 0 when unconnected" causality="input" variability="continuous">
       <Real unit="N" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="F[4]" valueReference="9" description="Load (down), held over the communication step; 0 when unconnected" causality="input" variability="continuous">
+    <ScalarVariable name="F[4]" valueReference="12" description="Load (down), held over the communication step; 0 when unconnected" causality="input" variability="continuous">
       <Real unit="N" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="F[5]" valueReference="10" description="Load (down), held over the communication step; 0 when unconnected" causality="input" variability="continuous">
+    <ScalarVariable name="F[5]" valueReference="13" description="Load (down), held over the communication step; 0 when unconnected" causality="input" variability="continuous">
       <Real unit="N" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="F[6]" valueReference="11" description="Load (down), held over the communication step; 0 when unconnected" causality="input" variability="continuous">
+    <ScalarVariable name="F[6]" valueReference="14" description="Load (down), held over the communication step; 0 when unconnected" causality="input" variability="continuous">
       <Real unit="N" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="F[7]" valueReference="12" description="Load (down), held over the communication step; 0 when unconnected" causality="input" variability="continuous">
+    <ScalarVariable name="F[7]" valueReference="15" description="Load (down), held over the communication step; 0 when unconnected" causality="input" variability="continuous">
       <Real unit="N" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="F[8]" valueReference="13" description="Load (down), held over the communication step; 0 when unconnected" causality="input" variability="continuous">
+    <ScalarVariable name="F[8]" valueReference="16" description="Load (down), held over the communication step; 0 when unconnected" causality="input" variability="continuous">
       <Real unit="N" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="F[9]" valueReference="14" description="Load (down), held over the communication step; 0 when unconnected" causality="input" variability="continuous">
+    <ScalarVariable name="F[9]" valueReference="17" description="Load (down), held over the communication step; 0 when unconnected" causality="input" variability="continuous">
       <Real unit="N" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="F[10]" valueReference="15" description="Load (down), held over the communication step; 0 when unconnected" causality="input" variability="continuous">
+    <ScalarVariable name="F[10]" valueReference="18" description="Load (down), held over the communication step; 0 when unconnected" causality="input" variability="continuous">
       <Real unit="N" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="x[1]" valueReference="16" description="Load position along the span (off the beam outside [0, L])" causality="input" variability="continuous">
+    <ScalarVariable name="F[11]" valueReference="19" description="Load (down), held over the communication step; 0 when unconnected" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F[12]" valueReference="20" description="Load (down), held over the communication step; 0 when unconnected" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F[13]" valueReference="21" description="Load (down), held over the communication step; 0 when unconnected" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F[14]" valueReference="22" description="Load (down), held over the communication step; 0 when unconnected" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F[15]" valueReference="23" description="Load (down), held over the communication step; 0 when unconnected" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F[16]" valueReference="24" description="Load (down), held over the communication step; 0 when unconnected" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F[17]" valueReference="25" description="Load (down), held over the communication step; 0 when unconnected" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F[18]" valueReference="26" description="Load (down), held over the communication step; 0 when unconnected" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F[19]" valueReference="27" description="Load (down), held over the communication step; 0 when unconnected" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F[20]" valueReference="28" description="Load (down), held over the communication step; 0 when unconnected" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F[21]" valueReference="29" description="Load (down), held over the communication step; 0 when unconnected" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F[22]" valueReference="30" description="Load (down), held over the communication step; 0 when unconnected" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F[23]" valueReference="31" description="Load (down), held over the communication step; 0 when unconnected" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F[24]" valueReference="32" description="Load (down), held over the communication step; 0 when unconnected" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F[25]" valueReference="33" description="Load (down), held over the communication step; 0 when unconnected" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F[26]" valueReference="34" description="Load (down), held over the communication step; 0 when unconnected" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F[27]" valueReference="35" description="Load (down), held over the communication step; 0 when unconnected" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F[28]" valueReference="36" description="Load (down), held over the communication step; 0 when unconnected" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F[29]" valueReference="37" description="Load (down), held over the communication step; 0 when unconnected" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F[30]" valueReference="38" description="Load (down), held over the communication step; 0 when unconnected" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F[31]" valueReference="39" description="Load (down), held over the communication step; 0 when unconnected" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F[32]" valueReference="40" description="Load (down), held over the communication step; 0 when unconnected" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F[33]" valueReference="41" description="Load (down), held over the communication step; 0 when unconnected" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F[34]" valueReference="42" description="Load (down), held over the communication step; 0 when unconnected" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F[35]" valueReference="43" description="Load (down), held over the communication step; 0 when unconnected" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F[36]" valueReference="44" description="Load (down), held over the communication step; 0 when unconnected" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F[37]" valueReference="45" description="Load (down), held over the communication step; 0 when unconnected" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F[38]" valueReference="46" description="Load (down), held over the communication step; 0 when unconnected" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F[39]" valueReference="47" description="Load (down), held over the communication step; 0 when unconnected" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F[40]" valueReference="48" description="Load (down), held over the communication step; 0 when unconnected" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="x[1]" valueReference="49" description="Load position along the beam (off the beam outside [0, L + L2 + L3])" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="x[2]" valueReference="17" description="Load position along the span (off the beam outside [0, L])" causality="input" variability="continuous">
+    <ScalarVariable name="x[2]" valueReference="50" description="Load position along the beam (off the beam outside [0, L + L2 + L3])" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="x[3]" valueReference="18" description="Load position along the span (off the beam outside [0, L])" causality="input" variability="continuous">
+    <ScalarVariable name="x[3]" valueReference="51" description="Load position along the beam (off the beam outside [0, L + L2 + L3])" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="x[4]" valueReference="19" description="Load position along the span (off the beam outside [0, L])" causality="input" variability="continuous">
+    <ScalarVariable name="x[4]" valueReference="52" description="Load position along the beam (off the beam outside [0, L + L2 + L3])" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="x[5]" valueReference="20" description="Load position along the span (off the beam outside [0, L])" causality="input" variability="continuous">
+    <ScalarVariable name="x[5]" valueReference="53" description="Load position along the beam (off the beam outside [0, L + L2 + L3])" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="x[6]" valueReference="21" description="Load position along the span (off the beam outside [0, L])" causality="input" variability="continuous">
+    <ScalarVariable name="x[6]" valueReference="54" description="Load position along the beam (off the beam outside [0, L + L2 + L3])" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="x[7]" valueReference="22" description="Load position along the span (off the beam outside [0, L])" causality="input" variability="continuous">
+    <ScalarVariable name="x[7]" valueReference="55" description="Load position along the beam (off the beam outside [0, L + L2 + L3])" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="x[8]" valueReference="23" description="Load position along the span (off the beam outside [0, L])" causality="input" variability="continuous">
+    <ScalarVariable name="x[8]" valueReference="56" description="Load position along the beam (off the beam outside [0, L + L2 + L3])" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="x[9]" valueReference="24" description="Load position along the span (off the beam outside [0, L])" causality="input" variability="continuous">
+    <ScalarVariable name="x[9]" valueReference="57" description="Load position along the beam (off the beam outside [0, L + L2 + L3])" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="x[10]" valueReference="25" description="Load position along the span (off the beam outside [0, L])" causality="input" variability="continuous">
+    <ScalarVariable name="x[10]" valueReference="58" description="Load position along the beam (off the beam outside [0, L + L2 + L3])" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="y[1]" valueReference="26" description="Load position across (not read: kept so the beam swaps with the decks)" causality="input" variability="continuous">
+    <ScalarVariable name="x[11]" valueReference="59" description="Load position along the beam (off the beam outside [0, L + L2 + L3])" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="y[2]" valueReference="27" description="Load position across (not read: kept so the beam swaps with the decks)" causality="input" variability="continuous">
+    <ScalarVariable name="x[12]" valueReference="60" description="Load position along the beam (off the beam outside [0, L + L2 + L3])" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="y[3]" valueReference="28" description="Load position across (not read: kept so the beam swaps with the decks)" causality="input" variability="continuous">
+    <ScalarVariable name="x[13]" valueReference="61" description="Load position along the beam (off the beam outside [0, L + L2 + L3])" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="y[4]" valueReference="29" description="Load position across (not read: kept so the beam swaps with the decks)" causality="input" variability="continuous">
+    <ScalarVariable name="x[14]" valueReference="62" description="Load position along the beam (off the beam outside [0, L + L2 + L3])" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="y[5]" valueReference="30" description="Load position across (not read: kept so the beam swaps with the decks)" causality="input" variability="continuous">
+    <ScalarVariable name="x[15]" valueReference="63" description="Load position along the beam (off the beam outside [0, L + L2 + L3])" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="y[6]" valueReference="31" description="Load position across (not read: kept so the beam swaps with the decks)" causality="input" variability="continuous">
+    <ScalarVariable name="x[16]" valueReference="64" description="Load position along the beam (off the beam outside [0, L + L2 + L3])" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="y[7]" valueReference="32" description="Load position across (not read: kept so the beam swaps with the decks)" causality="input" variability="continuous">
+    <ScalarVariable name="x[17]" valueReference="65" description="Load position along the beam (off the beam outside [0, L + L2 + L3])" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="y[8]" valueReference="33" description="Load position across (not read: kept so the beam swaps with the decks)" causality="input" variability="continuous">
+    <ScalarVariable name="x[18]" valueReference="66" description="Load position along the beam (off the beam outside [0, L + L2 + L3])" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="y[9]" valueReference="34" description="Load position across (not read: kept so the beam swaps with the decks)" causality="input" variability="continuous">
+    <ScalarVariable name="x[19]" valueReference="67" description="Load position along the beam (off the beam outside [0, L + L2 + L3])" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="y[10]" valueReference="35" description="Load position across (not read: kept so the beam swaps with the decks)" causality="input" variability="continuous">
+    <ScalarVariable name="x[20]" valueReference="68" description="Load position along the beam (off the beam outside [0, L + L2 + L3])" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="w[1]" valueReference="36" description="Deflection under the load (down; 0 off the beam)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="x[21]" valueReference="69" description="Load position along the beam (off the beam outside [0, L + L2 + L3])" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="x[22]" valueReference="70" description="Load position along the beam (off the beam outside [0, L + L2 + L3])" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="x[23]" valueReference="71" description="Load position along the beam (off the beam outside [0, L + L2 + L3])" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="x[24]" valueReference="72" description="Load position along the beam (off the beam outside [0, L + L2 + L3])" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="x[25]" valueReference="73" description="Load position along the beam (off the beam outside [0, L + L2 + L3])" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="x[26]" valueReference="74" description="Load position along the beam (off the beam outside [0, L + L2 + L3])" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="x[27]" valueReference="75" description="Load position along the beam (off the beam outside [0, L + L2 + L3])" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="x[28]" valueReference="76" description="Load position along the beam (off the beam outside [0, L + L2 + L3])" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="x[29]" valueReference="77" description="Load position along the beam (off the beam outside [0, L + L2 + L3])" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="x[30]" valueReference="78" description="Load position along the beam (off the beam outside [0, L + L2 + L3])" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="x[31]" valueReference="79" description="Load position along the beam (off the beam outside [0, L + L2 + L3])" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="x[32]" valueReference="80" description="Load position along the beam (off the beam outside [0, L + L2 + L3])" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="x[33]" valueReference="81" description="Load position along the beam (off the beam outside [0, L + L2 + L3])" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="x[34]" valueReference="82" description="Load position along the beam (off the beam outside [0, L + L2 + L3])" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="x[35]" valueReference="83" description="Load position along the beam (off the beam outside [0, L + L2 + L3])" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="x[36]" valueReference="84" description="Load position along the beam (off the beam outside [0, L + L2 + L3])" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="x[37]" valueReference="85" description="Load position along the beam (off the beam outside [0, L + L2 + L3])" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="x[38]" valueReference="86" description="Load position along the beam (off the beam outside [0, L + L2 + L3])" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="x[39]" valueReference="87" description="Load position along the beam (off the beam outside [0, L + L2 + L3])" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="x[40]" valueReference="88" description="Load position along the beam (off the beam outside [0, L + L2 + L3])" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="y[1]" valueReference="89" description="Load position across (not read: kept so the beam swaps with the decks)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="y[2]" valueReference="90" description="Load position across (not read: kept so the beam swaps with the decks)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="y[3]" valueReference="91" description="Load position across (not read: kept so the beam swaps with the decks)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="y[4]" valueReference="92" description="Load position across (not read: kept so the beam swaps with the decks)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="y[5]" valueReference="93" description="Load position across (not read: kept so the beam swaps with the decks)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="y[6]" valueReference="94" description="Load position across (not read: kept so the beam swaps with the decks)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="y[7]" valueReference="95" description="Load position across (not read: kept so the beam swaps with the decks)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="y[8]" valueReference="96" description="Load position across (not read: kept so the beam swaps with the decks)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="y[9]" valueReference="97" description="Load position across (not read: kept so the beam swaps with the decks)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="y[10]" valueReference="98" description="Load position across (not read: kept so the beam swaps with the decks)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="y[11]" valueReference="99" description="Load position across (not read: kept so the beam swaps with the decks)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="y[12]" valueReference="100" description="Load position across (not read: kept so the beam swaps with the decks)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="y[13]" valueReference="101" description="Load position across (not read: kept so the beam swaps with the decks)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="y[14]" valueReference="102" description="Load position across (not read: kept so the beam swaps with the decks)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="y[15]" valueReference="103" description="Load position across (not read: kept so the beam swaps with the decks)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="y[16]" valueReference="104" description="Load position across (not read: kept so the beam swaps with the decks)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="y[17]" valueReference="105" description="Load position across (not read: kept so the beam swaps with the decks)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="y[18]" valueReference="106" description="Load position across (not read: kept so the beam swaps with the decks)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="y[19]" valueReference="107" description="Load position across (not read: kept so the beam swaps with the decks)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="y[20]" valueReference="108" description="Load position across (not read: kept so the beam swaps with the decks)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="y[21]" valueReference="109" description="Load position across (not read: kept so the beam swaps with the decks)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="y[22]" valueReference="110" description="Load position across (not read: kept so the beam swaps with the decks)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="y[23]" valueReference="111" description="Load position across (not read: kept so the beam swaps with the decks)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="y[24]" valueReference="112" description="Load position across (not read: kept so the beam swaps with the decks)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="y[25]" valueReference="113" description="Load position across (not read: kept so the beam swaps with the decks)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="y[26]" valueReference="114" description="Load position across (not read: kept so the beam swaps with the decks)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="y[27]" valueReference="115" description="Load position across (not read: kept so the beam swaps with the decks)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="y[28]" valueReference="116" description="Load position across (not read: kept so the beam swaps with the decks)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="y[29]" valueReference="117" description="Load position across (not read: kept so the beam swaps with the decks)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="y[30]" valueReference="118" description="Load position across (not read: kept so the beam swaps with the decks)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="y[31]" valueReference="119" description="Load position across (not read: kept so the beam swaps with the decks)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="y[32]" valueReference="120" description="Load position across (not read: kept so the beam swaps with the decks)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="y[33]" valueReference="121" description="Load position across (not read: kept so the beam swaps with the decks)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="y[34]" valueReference="122" description="Load position across (not read: kept so the beam swaps with the decks)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="y[35]" valueReference="123" description="Load position across (not read: kept so the beam swaps with the decks)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="y[36]" valueReference="124" description="Load position across (not read: kept so the beam swaps with the decks)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="y[37]" valueReference="125" description="Load position across (not read: kept so the beam swaps with the decks)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="y[38]" valueReference="126" description="Load position across (not read: kept so the beam swaps with the decks)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="y[39]" valueReference="127" description="Load position across (not read: kept so the beam swaps with the decks)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="y[40]" valueReference="128" description="Load position across (not read: kept so the beam swaps with the decks)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="w[1]" valueReference="129" description="Deflection under the load (down; 0 off the beam)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="w[2]" valueReference="37" description="Deflection under the load (down; 0 off the beam)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="w[2]" valueReference="130" description="Deflection under the load (down; 0 off the beam)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="w[3]" valueReference="38" description="Deflection under the load (down; 0 off the beam)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="w[3]" valueReference="131" description="Deflection under the load (down; 0 off the beam)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="w[4]" valueReference="39" description="Deflection under the load (down; 0 off the beam)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="w[4]" valueReference="132" description="Deflection under the load (down; 0 off the beam)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="w[5]" valueReference="40" description="Deflection under the load (down; 0 off the beam)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="w[5]" valueReference="133" description="Deflection under the load (down; 0 off the beam)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="w[6]" valueReference="41" description="Deflection under the load (down; 0 off the beam)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="w[6]" valueReference="134" description="Deflection under the load (down; 0 off the beam)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="w[7]" valueReference="42" description="Deflection under the load (down; 0 off the beam)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="w[7]" valueReference="135" description="Deflection under the load (down; 0 off the beam)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="w[8]" valueReference="43" description="Deflection under the load (down; 0 off the beam)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="w[8]" valueReference="136" description="Deflection under the load (down; 0 off the beam)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="w[9]" valueReference="44" description="Deflection under the load (down; 0 off the beam)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="w[9]" valueReference="137" description="Deflection under the load (down; 0 off the beam)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="w[10]" valueReference="45" description="Deflection under the load (down; 0 off the beam)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="w[10]" valueReference="138" description="Deflection under the load (down; 0 off the beam)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="w_mon" valueReference="46" description="Deflection at the monitor point (down)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="w[11]" valueReference="139" description="Deflection under the load (down; 0 off the beam)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="f[1]" valueReference="47" description="Natural frequencies (n pi / L)^2 sqrt(EI/m) / (2 pi) of the modes kept; 0 beyond them" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="w[12]" valueReference="140" description="Deflection under the load (down; 0 off the beam)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="w[13]" valueReference="141" description="Deflection under the load (down; 0 off the beam)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="w[14]" valueReference="142" description="Deflection under the load (down; 0 off the beam)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="w[15]" valueReference="143" description="Deflection under the load (down; 0 off the beam)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="w[16]" valueReference="144" description="Deflection under the load (down; 0 off the beam)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="w[17]" valueReference="145" description="Deflection under the load (down; 0 off the beam)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="w[18]" valueReference="146" description="Deflection under the load (down; 0 off the beam)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="w[19]" valueReference="147" description="Deflection under the load (down; 0 off the beam)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="w[20]" valueReference="148" description="Deflection under the load (down; 0 off the beam)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="w[21]" valueReference="149" description="Deflection under the load (down; 0 off the beam)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="w[22]" valueReference="150" description="Deflection under the load (down; 0 off the beam)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="w[23]" valueReference="151" description="Deflection under the load (down; 0 off the beam)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="w[24]" valueReference="152" description="Deflection under the load (down; 0 off the beam)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="w[25]" valueReference="153" description="Deflection under the load (down; 0 off the beam)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="w[26]" valueReference="154" description="Deflection under the load (down; 0 off the beam)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="w[27]" valueReference="155" description="Deflection under the load (down; 0 off the beam)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="w[28]" valueReference="156" description="Deflection under the load (down; 0 off the beam)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="w[29]" valueReference="157" description="Deflection under the load (down; 0 off the beam)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="w[30]" valueReference="158" description="Deflection under the load (down; 0 off the beam)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="w[31]" valueReference="159" description="Deflection under the load (down; 0 off the beam)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="w[32]" valueReference="160" description="Deflection under the load (down; 0 off the beam)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="w[33]" valueReference="161" description="Deflection under the load (down; 0 off the beam)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="w[34]" valueReference="162" description="Deflection under the load (down; 0 off the beam)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="w[35]" valueReference="163" description="Deflection under the load (down; 0 off the beam)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="w[36]" valueReference="164" description="Deflection under the load (down; 0 off the beam)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="w[37]" valueReference="165" description="Deflection under the load (down; 0 off the beam)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="w[38]" valueReference="166" description="Deflection under the load (down; 0 off the beam)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="w[39]" valueReference="167" description="Deflection under the load (down; 0 off the beam)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="w[40]" valueReference="168" description="Deflection under the load (down; 0 off the beam)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="w_mon" valueReference="169" description="Deflection at the monitor point (down)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="f[1]" valueReference="170" description="Natural frequencies beta^2 sqrt(EI/m) / (2 pi) of the modes kept (one span: beta = n pi / L); 0 beyond them" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="f[2]" valueReference="48" description="Natural frequencies (n pi / L)^2 sqrt(EI/m) / (2 pi) of the modes kept; 0 beyond them" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="f[2]" valueReference="171" description="Natural frequencies beta^2 sqrt(EI/m) / (2 pi) of the modes kept (one span: beta = n pi / L); 0 beyond them" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="f[3]" valueReference="49" description="Natural frequencies (n pi / L)^2 sqrt(EI/m) / (2 pi) of the modes kept; 0 beyond them" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="f[3]" valueReference="172" description="Natural frequencies beta^2 sqrt(EI/m) / (2 pi) of the modes kept (one span: beta = n pi / L); 0 beyond them" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="f[4]" valueReference="50" description="Natural frequencies (n pi / L)^2 sqrt(EI/m) / (2 pi) of the modes kept; 0 beyond them" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="f[4]" valueReference="173" description="Natural frequencies beta^2 sqrt(EI/m) / (2 pi) of the modes kept (one span: beta = n pi / L); 0 beyond them" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="f[5]" valueReference="51" description="Natural frequencies (n pi / L)^2 sqrt(EI/m) / (2 pi) of the modes kept; 0 beyond them" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="f[5]" valueReference="174" description="Natural frequencies beta^2 sqrt(EI/m) / (2 pi) of the modes kept (one span: beta = n pi / L); 0 beyond them" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="f[6]" valueReference="52" description="Natural frequencies (n pi / L)^2 sqrt(EI/m) / (2 pi) of the modes kept; 0 beyond them" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="f[6]" valueReference="175" description="Natural frequencies beta^2 sqrt(EI/m) / (2 pi) of the modes kept (one span: beta = n pi / L); 0 beyond them" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="f[7]" valueReference="53" description="Natural frequencies (n pi / L)^2 sqrt(EI/m) / (2 pi) of the modes kept; 0 beyond them" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="f[7]" valueReference="176" description="Natural frequencies beta^2 sqrt(EI/m) / (2 pi) of the modes kept (one span: beta = n pi / L); 0 beyond them" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="f[8]" valueReference="54" description="Natural frequencies (n pi / L)^2 sqrt(EI/m) / (2 pi) of the modes kept; 0 beyond them" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="f[8]" valueReference="177" description="Natural frequencies beta^2 sqrt(EI/m) / (2 pi) of the modes kept (one span: beta = n pi / L); 0 beyond them" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="f[9]" valueReference="55" description="Natural frequencies (n pi / L)^2 sqrt(EI/m) / (2 pi) of the modes kept; 0 beyond them" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="f[9]" valueReference="178" description="Natural frequencies beta^2 sqrt(EI/m) / (2 pi) of the modes kept (one span: beta = n pi / L); 0 beyond them" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="f[10]" valueReference="56" description="Natural frequencies (n pi / L)^2 sqrt(EI/m) / (2 pi) of the modes kept; 0 beyond them" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="f[10]" valueReference="179" description="Natural frequencies beta^2 sqrt(EI/m) / (2 pi) of the modes kept (one span: beta = n pi / L); 0 beyond them" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_sec[1]" valueReference="180" description="Section for the load effects, along the span (negative: unused, outputs 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="-1"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_sec[2]" valueReference="181" description="Section for the load effects, along the span (negative: unused, outputs 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="-1"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_sec[3]" valueReference="182" description="Section for the load effects, along the span (negative: unused, outputs 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="-1"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_sec[4]" valueReference="183" description="Section for the load effects, along the span (negative: unused, outputs 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="-1"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_sec[5]" valueReference="184" description="Section for the load effects, along the span (negative: unused, outputs 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="-1"/>
+    </ScalarVariable>
+    <ScalarVariable name="y_sec[1]" valueReference="185" description="Point of the section across the deck, for w_sec and a_sec (plate decks)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="y_sec[2]" valueReference="186" description="Point of the section across the deck, for w_sec and a_sec (plate decks)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="y_sec[3]" valueReference="187" description="Point of the section across the deck, for w_sec and a_sec (plate decks)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="y_sec[4]" valueReference="188" description="Point of the section across the deck, for w_sec and a_sec (plate decks)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="y_sec[5]" valueReference="189" description="Point of the section across the deck, for w_sec and a_sec (plate decks)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="M_mon" valueReference="190" description="Bending moment of the whole cross-section at the monitor point (sagging +; static solution + dynamic modal part)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="V_mon" valueReference="191" description="Shear force of the whole cross-section at the monitor point (dM/dx, just left of it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="a_mon" valueReference="192" description="Vertical acceleration at the monitor point (down)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="w_sec[1]" valueReference="193" description="Deflection at the section point (down; 0 when unused)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="w_sec[2]" valueReference="194" description="Deflection at the section point (down; 0 when unused)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="w_sec[3]" valueReference="195" description="Deflection at the section point (down; 0 when unused)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="w_sec[4]" valueReference="196" description="Deflection at the section point (down; 0 when unused)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="w_sec[5]" valueReference="197" description="Deflection at the section point (down; 0 when unused)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="M_sec[1]" valueReference="198" description="Bending moment of the whole cross-section at the section (sagging +)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="M_sec[2]" valueReference="199" description="Bending moment of the whole cross-section at the section (sagging +)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="M_sec[3]" valueReference="200" description="Bending moment of the whole cross-section at the section (sagging +)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="M_sec[4]" valueReference="201" description="Bending moment of the whole cross-section at the section (sagging +)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="M_sec[5]" valueReference="202" description="Bending moment of the whole cross-section at the section (sagging +)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="V_sec[1]" valueReference="203" description="Shear force of the whole cross-section at the section (dM/dx, just left of it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="V_sec[2]" valueReference="204" description="Shear force of the whole cross-section at the section (dM/dx, just left of it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="V_sec[3]" valueReference="205" description="Shear force of the whole cross-section at the section (dM/dx, just left of it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="V_sec[4]" valueReference="206" description="Shear force of the whole cross-section at the section (dM/dx, just left of it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="V_sec[5]" valueReference="207" description="Shear force of the whole cross-section at the section (dM/dx, just left of it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="a_sec[1]" valueReference="208" description="Vertical acceleration at the section point (down)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="a_sec[2]" valueReference="209" description="Vertical acceleration at the section point (down)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="a_sec[3]" valueReference="210" description="Vertical acceleration at the section point (down)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="a_sec[4]" valueReference="211" description="Vertical acceleration at the section point (down)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="a_sec[5]" valueReference="212" description="Vertical acceleration at the section point (down)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="37"/>
-      <Unknown index="38"/>
-      <Unknown index="39"/>
-      <Unknown index="40"/>
-      <Unknown index="41"/>
-      <Unknown index="42"/>
-      <Unknown index="43"/>
-      <Unknown index="44"/>
-      <Unknown index="45"/>
-      <Unknown index="46"/>
-      <Unknown index="47"/>
+      <Unknown index="130"/>
+      <Unknown index="131"/>
+      <Unknown index="132"/>
+      <Unknown index="133"/>
+      <Unknown index="134"/>
+      <Unknown index="135"/>
+      <Unknown index="136"/>
+      <Unknown index="137"/>
+      <Unknown index="138"/>
+      <Unknown index="139"/>
+      <Unknown index="140"/>
+      <Unknown index="141"/>
+      <Unknown index="142"/>
+      <Unknown index="143"/>
+      <Unknown index="144"/>
+      <Unknown index="145"/>
+      <Unknown index="146"/>
+      <Unknown index="147"/>
+      <Unknown index="148"/>
+      <Unknown index="149"/>
+      <Unknown index="150"/>
+      <Unknown index="151"/>
+      <Unknown index="152"/>
+      <Unknown index="153"/>
+      <Unknown index="154"/>
+      <Unknown index="155"/>
+      <Unknown index="156"/>
+      <Unknown index="157"/>
+      <Unknown index="158"/>
+      <Unknown index="159"/>
+      <Unknown index="160"/>
+      <Unknown index="161"/>
+      <Unknown index="162"/>
+      <Unknown index="163"/>
+      <Unknown index="164"/>
+      <Unknown index="165"/>
+      <Unknown index="166"/>
+      <Unknown index="167"/>
+      <Unknown index="168"/>
+      <Unknown index="169"/>
+      <Unknown index="170"/>
+      <Unknown index="191"/>
+      <Unknown index="192"/>
+      <Unknown index="193"/>
+      <Unknown index="194"/>
+      <Unknown index="195"/>
+      <Unknown index="196"/>
+      <Unknown index="197"/>
+      <Unknown index="198"/>
+      <Unknown index="199"/>
+      <Unknown index="200"/>
+      <Unknown index="201"/>
+      <Unknown index="202"/>
+      <Unknown index="203"/>
+      <Unknown index="204"/>
+      <Unknown index="205"/>
+      <Unknown index="206"/>
+      <Unknown index="207"/>
+      <Unknown index="208"/>
+      <Unknown index="209"/>
+      <Unknown index="210"/>
+      <Unknown index="211"/>
+      <Unknown index="212"/>
+      <Unknown index="213"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="37"/>
-      <Unknown index="38"/>
-      <Unknown index="39"/>
-      <Unknown index="40"/>
-      <Unknown index="41"/>
-      <Unknown index="42"/>
-      <Unknown index="43"/>
-      <Unknown index="44"/>
-      <Unknown index="45"/>
-      <Unknown index="46"/>
-      <Unknown index="47"/>
-      <Unknown index="48"/>
-      <Unknown index="49"/>
-      <Unknown index="50"/>
-      <Unknown index="51"/>
-      <Unknown index="52"/>
-      <Unknown index="53"/>
-      <Unknown index="54"/>
-      <Unknown index="55"/>
-      <Unknown index="56"/>
-      <Unknown index="57"/>
+      <Unknown index="130"/>
+      <Unknown index="131"/>
+      <Unknown index="132"/>
+      <Unknown index="133"/>
+      <Unknown index="134"/>
+      <Unknown index="135"/>
+      <Unknown index="136"/>
+      <Unknown index="137"/>
+      <Unknown index="138"/>
+      <Unknown index="139"/>
+      <Unknown index="140"/>
+      <Unknown index="141"/>
+      <Unknown index="142"/>
+      <Unknown index="143"/>
+      <Unknown index="144"/>
+      <Unknown index="145"/>
+      <Unknown index="146"/>
+      <Unknown index="147"/>
+      <Unknown index="148"/>
+      <Unknown index="149"/>
+      <Unknown index="150"/>
+      <Unknown index="151"/>
+      <Unknown index="152"/>
+      <Unknown index="153"/>
+      <Unknown index="154"/>
+      <Unknown index="155"/>
+      <Unknown index="156"/>
+      <Unknown index="157"/>
+      <Unknown index="158"/>
+      <Unknown index="159"/>
+      <Unknown index="160"/>
+      <Unknown index="161"/>
+      <Unknown index="162"/>
+      <Unknown index="163"/>
+      <Unknown index="164"/>
+      <Unknown index="165"/>
+      <Unknown index="166"/>
+      <Unknown index="167"/>
+      <Unknown index="168"/>
+      <Unknown index="169"/>
+      <Unknown index="170"/>
+      <Unknown index="171"/>
+      <Unknown index="172"/>
+      <Unknown index="173"/>
+      <Unknown index="174"/>
+      <Unknown index="175"/>
+      <Unknown index="176"/>
+      <Unknown index="177"/>
+      <Unknown index="178"/>
+      <Unknown index="179"/>
+      <Unknown index="180"/>
+      <Unknown index="191"/>
+      <Unknown index="192"/>
+      <Unknown index="193"/>
+      <Unknown index="194"/>
+      <Unknown index="195"/>
+      <Unknown index="196"/>
+      <Unknown index="197"/>
+      <Unknown index="198"/>
+      <Unknown index="199"/>
+      <Unknown index="200"/>
+      <Unknown index="201"/>
+      <Unknown index="202"/>
+      <Unknown index="203"/>
+      <Unknown index="204"/>
+      <Unknown index="205"/>
+      <Unknown index="206"/>
+      <Unknown index="207"/>
+      <Unknown index="208"/>
+      <Unknown index="209"/>
+      <Unknown index="210"/>
+      <Unknown index="211"/>
+      <Unknown index="212"/>
+      <Unknown index="213"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

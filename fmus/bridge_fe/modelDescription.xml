@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="bridge_fe" guid="{1d14b45f-87f6-740c-6095-f6deed7d7c75}" description="Bridge deck by finite elements (orthotropic plate or T-beam slab with girders and diaphragms; x = 0, a simply supported; y = +-b/2 free) under up to ten moving loads, exact modal stepping" version="0.1.0" generationTool="bridge-cosim fmi2-export" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="bridge_fe" guid="{8711d3c4-46e3-5c80-8a3f-8d76f9b6d31c}" description="Bridge deck by finite elements (orthotropic plate or T-beam slab with girders and diaphragms; x = 0, a simply supported; y = +-b/2 free) under up to forty moving loads, exact modal stepping" version="0.1.0" generationTool="bridge-cosim fmi2-export" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="bridge_fe" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="Hz">
@@ -19,6 +19,9 @@
     </Unit>
     <Unit name="m">
       <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
     </Unit>
   </UnitDefinitions>
   <LogCategories>
@@ -139,170 +142,740 @@
     <ScalarVariable name="F[10]" valueReference="36" description="Load (down), held over the communication step (linear with an input derivative); 0 when unconnected" causality="input" variability="continuous">
       <Real unit="N" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="x[1]" valueReference="37" description="Load position along the span (off the deck outside [0, a])" causality="input" variability="continuous">
+    <ScalarVariable name="F[11]" valueReference="37" description="Load (down), held over the communication step (linear with an input derivative); 0 when unconnected" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F[12]" valueReference="38" description="Load (down), held over the communication step (linear with an input derivative); 0 when unconnected" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F[13]" valueReference="39" description="Load (down), held over the communication step (linear with an input derivative); 0 when unconnected" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F[14]" valueReference="40" description="Load (down), held over the communication step (linear with an input derivative); 0 when unconnected" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F[15]" valueReference="41" description="Load (down), held over the communication step (linear with an input derivative); 0 when unconnected" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F[16]" valueReference="42" description="Load (down), held over the communication step (linear with an input derivative); 0 when unconnected" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F[17]" valueReference="43" description="Load (down), held over the communication step (linear with an input derivative); 0 when unconnected" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F[18]" valueReference="44" description="Load (down), held over the communication step (linear with an input derivative); 0 when unconnected" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F[19]" valueReference="45" description="Load (down), held over the communication step (linear with an input derivative); 0 when unconnected" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F[20]" valueReference="46" description="Load (down), held over the communication step (linear with an input derivative); 0 when unconnected" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F[21]" valueReference="47" description="Load (down), held over the communication step (linear with an input derivative); 0 when unconnected" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F[22]" valueReference="48" description="Load (down), held over the communication step (linear with an input derivative); 0 when unconnected" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F[23]" valueReference="49" description="Load (down), held over the communication step (linear with an input derivative); 0 when unconnected" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F[24]" valueReference="50" description="Load (down), held over the communication step (linear with an input derivative); 0 when unconnected" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F[25]" valueReference="51" description="Load (down), held over the communication step (linear with an input derivative); 0 when unconnected" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F[26]" valueReference="52" description="Load (down), held over the communication step (linear with an input derivative); 0 when unconnected" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F[27]" valueReference="53" description="Load (down), held over the communication step (linear with an input derivative); 0 when unconnected" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F[28]" valueReference="54" description="Load (down), held over the communication step (linear with an input derivative); 0 when unconnected" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F[29]" valueReference="55" description="Load (down), held over the communication step (linear with an input derivative); 0 when unconnected" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F[30]" valueReference="56" description="Load (down), held over the communication step (linear with an input derivative); 0 when unconnected" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F[31]" valueReference="57" description="Load (down), held over the communication step (linear with an input derivative); 0 when unconnected" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F[32]" valueReference="58" description="Load (down), held over the communication step (linear with an input derivative); 0 when unconnected" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F[33]" valueReference="59" description="Load (down), held over the communication step (linear with an input derivative); 0 when unconnected" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F[34]" valueReference="60" description="Load (down), held over the communication step (linear with an input derivative); 0 when unconnected" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F[35]" valueReference="61" description="Load (down), held over the communication step (linear with an input derivative); 0 when unconnected" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F[36]" valueReference="62" description="Load (down), held over the communication step (linear with an input derivative); 0 when unconnected" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F[37]" valueReference="63" description="Load (down), held over the communication step (linear with an input derivative); 0 when unconnected" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F[38]" valueReference="64" description="Load (down), held over the communication step (linear with an input derivative); 0 when unconnected" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F[39]" valueReference="65" description="Load (down), held over the communication step (linear with an input derivative); 0 when unconnected" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F[40]" valueReference="66" description="Load (down), held over the communication step (linear with an input derivative); 0 when unconnected" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="x[1]" valueReference="67" description="Load position along the span (off the deck outside [0, a])" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="x[2]" valueReference="38" description="Load position along the span (off the deck outside [0, a])" causality="input" variability="continuous">
+    <ScalarVariable name="x[2]" valueReference="68" description="Load position along the span (off the deck outside [0, a])" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="x[3]" valueReference="39" description="Load position along the span (off the deck outside [0, a])" causality="input" variability="continuous">
+    <ScalarVariable name="x[3]" valueReference="69" description="Load position along the span (off the deck outside [0, a])" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="x[4]" valueReference="40" description="Load position along the span (off the deck outside [0, a])" causality="input" variability="continuous">
+    <ScalarVariable name="x[4]" valueReference="70" description="Load position along the span (off the deck outside [0, a])" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="x[5]" valueReference="41" description="Load position along the span (off the deck outside [0, a])" causality="input" variability="continuous">
+    <ScalarVariable name="x[5]" valueReference="71" description="Load position along the span (off the deck outside [0, a])" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="x[6]" valueReference="42" description="Load position along the span (off the deck outside [0, a])" causality="input" variability="continuous">
+    <ScalarVariable name="x[6]" valueReference="72" description="Load position along the span (off the deck outside [0, a])" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="x[7]" valueReference="43" description="Load position along the span (off the deck outside [0, a])" causality="input" variability="continuous">
+    <ScalarVariable name="x[7]" valueReference="73" description="Load position along the span (off the deck outside [0, a])" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="x[8]" valueReference="44" description="Load position along the span (off the deck outside [0, a])" causality="input" variability="continuous">
+    <ScalarVariable name="x[8]" valueReference="74" description="Load position along the span (off the deck outside [0, a])" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="x[9]" valueReference="45" description="Load position along the span (off the deck outside [0, a])" causality="input" variability="continuous">
+    <ScalarVariable name="x[9]" valueReference="75" description="Load position along the span (off the deck outside [0, a])" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="x[10]" valueReference="46" description="Load position along the span (off the deck outside [0, a])" causality="input" variability="continuous">
+    <ScalarVariable name="x[10]" valueReference="76" description="Load position along the span (off the deck outside [0, a])" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="y[1]" valueReference="47" description="Load position across the deck from the centre line (off the deck beyond +-b/2)" causality="input" variability="continuous">
+    <ScalarVariable name="x[11]" valueReference="77" description="Load position along the span (off the deck outside [0, a])" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="y[2]" valueReference="48" description="Load position across the deck from the centre line (off the deck beyond +-b/2)" causality="input" variability="continuous">
+    <ScalarVariable name="x[12]" valueReference="78" description="Load position along the span (off the deck outside [0, a])" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="y[3]" valueReference="49" description="Load position across the deck from the centre line (off the deck beyond +-b/2)" causality="input" variability="continuous">
+    <ScalarVariable name="x[13]" valueReference="79" description="Load position along the span (off the deck outside [0, a])" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="y[4]" valueReference="50" description="Load position across the deck from the centre line (off the deck beyond +-b/2)" causality="input" variability="continuous">
+    <ScalarVariable name="x[14]" valueReference="80" description="Load position along the span (off the deck outside [0, a])" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="y[5]" valueReference="51" description="Load position across the deck from the centre line (off the deck beyond +-b/2)" causality="input" variability="continuous">
+    <ScalarVariable name="x[15]" valueReference="81" description="Load position along the span (off the deck outside [0, a])" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="y[6]" valueReference="52" description="Load position across the deck from the centre line (off the deck beyond +-b/2)" causality="input" variability="continuous">
+    <ScalarVariable name="x[16]" valueReference="82" description="Load position along the span (off the deck outside [0, a])" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="y[7]" valueReference="53" description="Load position across the deck from the centre line (off the deck beyond +-b/2)" causality="input" variability="continuous">
+    <ScalarVariable name="x[17]" valueReference="83" description="Load position along the span (off the deck outside [0, a])" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="y[8]" valueReference="54" description="Load position across the deck from the centre line (off the deck beyond +-b/2)" causality="input" variability="continuous">
+    <ScalarVariable name="x[18]" valueReference="84" description="Load position along the span (off the deck outside [0, a])" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="y[9]" valueReference="55" description="Load position across the deck from the centre line (off the deck beyond +-b/2)" causality="input" variability="continuous">
+    <ScalarVariable name="x[19]" valueReference="85" description="Load position along the span (off the deck outside [0, a])" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="y[10]" valueReference="56" description="Load position across the deck from the centre line (off the deck beyond +-b/2)" causality="input" variability="continuous">
+    <ScalarVariable name="x[20]" valueReference="86" description="Load position along the span (off the deck outside [0, a])" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="w[1]" valueReference="57" description="Deck deflection under the load (down; 0 off the deck)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="x[21]" valueReference="87" description="Load position along the span (off the deck outside [0, a])" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="x[22]" valueReference="88" description="Load position along the span (off the deck outside [0, a])" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="x[23]" valueReference="89" description="Load position along the span (off the deck outside [0, a])" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="x[24]" valueReference="90" description="Load position along the span (off the deck outside [0, a])" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="x[25]" valueReference="91" description="Load position along the span (off the deck outside [0, a])" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="x[26]" valueReference="92" description="Load position along the span (off the deck outside [0, a])" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="x[27]" valueReference="93" description="Load position along the span (off the deck outside [0, a])" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="x[28]" valueReference="94" description="Load position along the span (off the deck outside [0, a])" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="x[29]" valueReference="95" description="Load position along the span (off the deck outside [0, a])" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="x[30]" valueReference="96" description="Load position along the span (off the deck outside [0, a])" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="x[31]" valueReference="97" description="Load position along the span (off the deck outside [0, a])" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="x[32]" valueReference="98" description="Load position along the span (off the deck outside [0, a])" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="x[33]" valueReference="99" description="Load position along the span (off the deck outside [0, a])" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="x[34]" valueReference="100" description="Load position along the span (off the deck outside [0, a])" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="x[35]" valueReference="101" description="Load position along the span (off the deck outside [0, a])" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="x[36]" valueReference="102" description="Load position along the span (off the deck outside [0, a])" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="x[37]" valueReference="103" description="Load position along the span (off the deck outside [0, a])" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="x[38]" valueReference="104" description="Load position along the span (off the deck outside [0, a])" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="x[39]" valueReference="105" description="Load position along the span (off the deck outside [0, a])" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="x[40]" valueReference="106" description="Load position along the span (off the deck outside [0, a])" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="y[1]" valueReference="107" description="Load position across the deck from the centre line (off the deck beyond +-b/2)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="y[2]" valueReference="108" description="Load position across the deck from the centre line (off the deck beyond +-b/2)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="y[3]" valueReference="109" description="Load position across the deck from the centre line (off the deck beyond +-b/2)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="y[4]" valueReference="110" description="Load position across the deck from the centre line (off the deck beyond +-b/2)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="y[5]" valueReference="111" description="Load position across the deck from the centre line (off the deck beyond +-b/2)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="y[6]" valueReference="112" description="Load position across the deck from the centre line (off the deck beyond +-b/2)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="y[7]" valueReference="113" description="Load position across the deck from the centre line (off the deck beyond +-b/2)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="y[8]" valueReference="114" description="Load position across the deck from the centre line (off the deck beyond +-b/2)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="y[9]" valueReference="115" description="Load position across the deck from the centre line (off the deck beyond +-b/2)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="y[10]" valueReference="116" description="Load position across the deck from the centre line (off the deck beyond +-b/2)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="y[11]" valueReference="117" description="Load position across the deck from the centre line (off the deck beyond +-b/2)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="y[12]" valueReference="118" description="Load position across the deck from the centre line (off the deck beyond +-b/2)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="y[13]" valueReference="119" description="Load position across the deck from the centre line (off the deck beyond +-b/2)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="y[14]" valueReference="120" description="Load position across the deck from the centre line (off the deck beyond +-b/2)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="y[15]" valueReference="121" description="Load position across the deck from the centre line (off the deck beyond +-b/2)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="y[16]" valueReference="122" description="Load position across the deck from the centre line (off the deck beyond +-b/2)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="y[17]" valueReference="123" description="Load position across the deck from the centre line (off the deck beyond +-b/2)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="y[18]" valueReference="124" description="Load position across the deck from the centre line (off the deck beyond +-b/2)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="y[19]" valueReference="125" description="Load position across the deck from the centre line (off the deck beyond +-b/2)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="y[20]" valueReference="126" description="Load position across the deck from the centre line (off the deck beyond +-b/2)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="y[21]" valueReference="127" description="Load position across the deck from the centre line (off the deck beyond +-b/2)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="y[22]" valueReference="128" description="Load position across the deck from the centre line (off the deck beyond +-b/2)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="y[23]" valueReference="129" description="Load position across the deck from the centre line (off the deck beyond +-b/2)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="y[24]" valueReference="130" description="Load position across the deck from the centre line (off the deck beyond +-b/2)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="y[25]" valueReference="131" description="Load position across the deck from the centre line (off the deck beyond +-b/2)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="y[26]" valueReference="132" description="Load position across the deck from the centre line (off the deck beyond +-b/2)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="y[27]" valueReference="133" description="Load position across the deck from the centre line (off the deck beyond +-b/2)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="y[28]" valueReference="134" description="Load position across the deck from the centre line (off the deck beyond +-b/2)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="y[29]" valueReference="135" description="Load position across the deck from the centre line (off the deck beyond +-b/2)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="y[30]" valueReference="136" description="Load position across the deck from the centre line (off the deck beyond +-b/2)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="y[31]" valueReference="137" description="Load position across the deck from the centre line (off the deck beyond +-b/2)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="y[32]" valueReference="138" description="Load position across the deck from the centre line (off the deck beyond +-b/2)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="y[33]" valueReference="139" description="Load position across the deck from the centre line (off the deck beyond +-b/2)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="y[34]" valueReference="140" description="Load position across the deck from the centre line (off the deck beyond +-b/2)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="y[35]" valueReference="141" description="Load position across the deck from the centre line (off the deck beyond +-b/2)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="y[36]" valueReference="142" description="Load position across the deck from the centre line (off the deck beyond +-b/2)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="y[37]" valueReference="143" description="Load position across the deck from the centre line (off the deck beyond +-b/2)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="y[38]" valueReference="144" description="Load position across the deck from the centre line (off the deck beyond +-b/2)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="y[39]" valueReference="145" description="Load position across the deck from the centre line (off the deck beyond +-b/2)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="y[40]" valueReference="146" description="Load position across the deck from the centre line (off the deck beyond +-b/2)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="w[1]" valueReference="147" description="Deck deflection under the load (down; 0 off the deck)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="w[2]" valueReference="58" description="Deck deflection under the load (down; 0 off the deck)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="w[2]" valueReference="148" description="Deck deflection under the load (down; 0 off the deck)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="w[3]" valueReference="59" description="Deck deflection under the load (down; 0 off the deck)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="w[3]" valueReference="149" description="Deck deflection under the load (down; 0 off the deck)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="w[4]" valueReference="60" description="Deck deflection under the load (down; 0 off the deck)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="w[4]" valueReference="150" description="Deck deflection under the load (down; 0 off the deck)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="w[5]" valueReference="61" description="Deck deflection under the load (down; 0 off the deck)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="w[5]" valueReference="151" description="Deck deflection under the load (down; 0 off the deck)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="w[6]" valueReference="62" description="Deck deflection under the load (down; 0 off the deck)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="w[6]" valueReference="152" description="Deck deflection under the load (down; 0 off the deck)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="w[7]" valueReference="63" description="Deck deflection under the load (down; 0 off the deck)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="w[7]" valueReference="153" description="Deck deflection under the load (down; 0 off the deck)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="w[8]" valueReference="64" description="Deck deflection under the load (down; 0 off the deck)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="w[8]" valueReference="154" description="Deck deflection under the load (down; 0 off the deck)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="w[9]" valueReference="65" description="Deck deflection under the load (down; 0 off the deck)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="w[9]" valueReference="155" description="Deck deflection under the load (down; 0 off the deck)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="w[10]" valueReference="66" description="Deck deflection under the load (down; 0 off the deck)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="w[10]" valueReference="156" description="Deck deflection under the load (down; 0 off the deck)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="w_mon" valueReference="67" description="Deck deflection at the monitor point (down)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="w[11]" valueReference="157" description="Deck deflection under the load (down; 0 off the deck)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="f[1]" valueReference="68" description="Natural frequencies of the modes kept, ascending; 0 beyond the modes kept" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="w[12]" valueReference="158" description="Deck deflection under the load (down; 0 off the deck)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="w[13]" valueReference="159" description="Deck deflection under the load (down; 0 off the deck)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="w[14]" valueReference="160" description="Deck deflection under the load (down; 0 off the deck)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="w[15]" valueReference="161" description="Deck deflection under the load (down; 0 off the deck)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="w[16]" valueReference="162" description="Deck deflection under the load (down; 0 off the deck)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="w[17]" valueReference="163" description="Deck deflection under the load (down; 0 off the deck)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="w[18]" valueReference="164" description="Deck deflection under the load (down; 0 off the deck)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="w[19]" valueReference="165" description="Deck deflection under the load (down; 0 off the deck)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="w[20]" valueReference="166" description="Deck deflection under the load (down; 0 off the deck)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="w[21]" valueReference="167" description="Deck deflection under the load (down; 0 off the deck)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="w[22]" valueReference="168" description="Deck deflection under the load (down; 0 off the deck)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="w[23]" valueReference="169" description="Deck deflection under the load (down; 0 off the deck)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="w[24]" valueReference="170" description="Deck deflection under the load (down; 0 off the deck)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="w[25]" valueReference="171" description="Deck deflection under the load (down; 0 off the deck)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="w[26]" valueReference="172" description="Deck deflection under the load (down; 0 off the deck)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="w[27]" valueReference="173" description="Deck deflection under the load (down; 0 off the deck)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="w[28]" valueReference="174" description="Deck deflection under the load (down; 0 off the deck)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="w[29]" valueReference="175" description="Deck deflection under the load (down; 0 off the deck)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="w[30]" valueReference="176" description="Deck deflection under the load (down; 0 off the deck)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="w[31]" valueReference="177" description="Deck deflection under the load (down; 0 off the deck)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="w[32]" valueReference="178" description="Deck deflection under the load (down; 0 off the deck)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="w[33]" valueReference="179" description="Deck deflection under the load (down; 0 off the deck)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="w[34]" valueReference="180" description="Deck deflection under the load (down; 0 off the deck)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="w[35]" valueReference="181" description="Deck deflection under the load (down; 0 off the deck)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="w[36]" valueReference="182" description="Deck deflection under the load (down; 0 off the deck)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="w[37]" valueReference="183" description="Deck deflection under the load (down; 0 off the deck)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="w[38]" valueReference="184" description="Deck deflection under the load (down; 0 off the deck)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="w[39]" valueReference="185" description="Deck deflection under the load (down; 0 off the deck)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="w[40]" valueReference="186" description="Deck deflection under the load (down; 0 off the deck)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="w_mon" valueReference="187" description="Deck deflection at the monitor point (down)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="f[1]" valueReference="188" description="Natural frequencies of the modes kept, ascending; 0 beyond the modes kept" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="f[2]" valueReference="69" description="Natural frequencies of the modes kept, ascending; 0 beyond the modes kept" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="f[2]" valueReference="189" description="Natural frequencies of the modes kept, ascending; 0 beyond the modes kept" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="f[3]" valueReference="70" description="Natural frequencies of the modes kept, ascending; 0 beyond the modes kept" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="f[3]" valueReference="190" description="Natural frequencies of the modes kept, ascending; 0 beyond the modes kept" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="f[4]" valueReference="71" description="Natural frequencies of the modes kept, ascending; 0 beyond the modes kept" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="f[4]" valueReference="191" description="Natural frequencies of the modes kept, ascending; 0 beyond the modes kept" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="f[5]" valueReference="72" description="Natural frequencies of the modes kept, ascending; 0 beyond the modes kept" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="f[5]" valueReference="192" description="Natural frequencies of the modes kept, ascending; 0 beyond the modes kept" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="f[6]" valueReference="73" description="Natural frequencies of the modes kept, ascending; 0 beyond the modes kept" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="f[6]" valueReference="193" description="Natural frequencies of the modes kept, ascending; 0 beyond the modes kept" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="f[7]" valueReference="74" description="Natural frequencies of the modes kept, ascending; 0 beyond the modes kept" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="f[7]" valueReference="194" description="Natural frequencies of the modes kept, ascending; 0 beyond the modes kept" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="f[8]" valueReference="75" description="Natural frequencies of the modes kept, ascending; 0 beyond the modes kept" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="f[8]" valueReference="195" description="Natural frequencies of the modes kept, ascending; 0 beyond the modes kept" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="f[9]" valueReference="76" description="Natural frequencies of the modes kept, ascending; 0 beyond the modes kept" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="f[9]" valueReference="196" description="Natural frequencies of the modes kept, ascending; 0 beyond the modes kept" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="f[10]" valueReference="77" description="Natural frequencies of the modes kept, ascending; 0 beyond the modes kept" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="f[10]" valueReference="197" description="Natural frequencies of the modes kept, ascending; 0 beyond the modes kept" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="Dxy" valueReference="78" description="Twisting rigidity Dxy = (H - D1)/2 of the plate rigidities" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="Dxy" valueReference="198" description="Twisting rigidity Dxy = (H - D1)/2 of the plate rigidities" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_sec[1]" valueReference="199" description="Section for the load effects, along the span (negative: unused, outputs 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="-1"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_sec[2]" valueReference="200" description="Section for the load effects, along the span (negative: unused, outputs 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="-1"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_sec[3]" valueReference="201" description="Section for the load effects, along the span (negative: unused, outputs 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="-1"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_sec[4]" valueReference="202" description="Section for the load effects, along the span (negative: unused, outputs 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="-1"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_sec[5]" valueReference="203" description="Section for the load effects, along the span (negative: unused, outputs 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="-1"/>
+    </ScalarVariable>
+    <ScalarVariable name="y_sec[1]" valueReference="204" description="Point of the section across the deck, for w_sec and a_sec (plate decks)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="y_sec[2]" valueReference="205" description="Point of the section across the deck, for w_sec and a_sec (plate decks)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="y_sec[3]" valueReference="206" description="Point of the section across the deck, for w_sec and a_sec (plate decks)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="y_sec[4]" valueReference="207" description="Point of the section across the deck, for w_sec and a_sec (plate decks)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="y_sec[5]" valueReference="208" description="Point of the section across the deck, for w_sec and a_sec (plate decks)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="M_mon" valueReference="209" description="Bending moment of the whole cross-section at the monitor point (sagging +; static solution + dynamic modal part)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="V_mon" valueReference="210" description="Shear force of the whole cross-section at the monitor point (dM/dx, just left of it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="a_mon" valueReference="211" description="Vertical acceleration at the monitor point (down)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="m_mon" valueReference="212" description="Bending moment per unit width -(Dx w_xx + D1 w_yy) at the monitor point (N.m/m, sagging +; modal sum, no static correction)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="w_sec[1]" valueReference="213" description="Deflection at the section point (down; 0 when unused)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="w_sec[2]" valueReference="214" description="Deflection at the section point (down; 0 when unused)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="w_sec[3]" valueReference="215" description="Deflection at the section point (down; 0 when unused)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="w_sec[4]" valueReference="216" description="Deflection at the section point (down; 0 when unused)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="w_sec[5]" valueReference="217" description="Deflection at the section point (down; 0 when unused)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="M_sec[1]" valueReference="218" description="Bending moment of the whole cross-section at the section (sagging +)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="M_sec[2]" valueReference="219" description="Bending moment of the whole cross-section at the section (sagging +)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="M_sec[3]" valueReference="220" description="Bending moment of the whole cross-section at the section (sagging +)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="M_sec[4]" valueReference="221" description="Bending moment of the whole cross-section at the section (sagging +)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="M_sec[5]" valueReference="222" description="Bending moment of the whole cross-section at the section (sagging +)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="V_sec[1]" valueReference="223" description="Shear force of the whole cross-section at the section (dM/dx, just left of it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="V_sec[2]" valueReference="224" description="Shear force of the whole cross-section at the section (dM/dx, just left of it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="V_sec[3]" valueReference="225" description="Shear force of the whole cross-section at the section (dM/dx, just left of it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="V_sec[4]" valueReference="226" description="Shear force of the whole cross-section at the section (dM/dx, just left of it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="V_sec[5]" valueReference="227" description="Shear force of the whole cross-section at the section (dM/dx, just left of it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="a_sec[1]" valueReference="228" description="Vertical acceleration at the section point (down)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="a_sec[2]" valueReference="229" description="Vertical acceleration at the section point (down)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="a_sec[3]" valueReference="230" description="Vertical acceleration at the section point (down)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="a_sec[4]" valueReference="231" description="Vertical acceleration at the section point (down)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="a_sec[5]" valueReference="232" description="Vertical acceleration at the section point (down)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="58"/>
-      <Unknown index="59"/>
-      <Unknown index="60"/>
-      <Unknown index="61"/>
-      <Unknown index="62"/>
-      <Unknown index="63"/>
-      <Unknown index="64"/>
-      <Unknown index="65"/>
-      <Unknown index="66"/>
-      <Unknown index="67"/>
-      <Unknown index="68"/>
+      <Unknown index="148"/>
+      <Unknown index="149"/>
+      <Unknown index="150"/>
+      <Unknown index="151"/>
+      <Unknown index="152"/>
+      <Unknown index="153"/>
+      <Unknown index="154"/>
+      <Unknown index="155"/>
+      <Unknown index="156"/>
+      <Unknown index="157"/>
+      <Unknown index="158"/>
+      <Unknown index="159"/>
+      <Unknown index="160"/>
+      <Unknown index="161"/>
+      <Unknown index="162"/>
+      <Unknown index="163"/>
+      <Unknown index="164"/>
+      <Unknown index="165"/>
+      <Unknown index="166"/>
+      <Unknown index="167"/>
+      <Unknown index="168"/>
+      <Unknown index="169"/>
+      <Unknown index="170"/>
+      <Unknown index="171"/>
+      <Unknown index="172"/>
+      <Unknown index="173"/>
+      <Unknown index="174"/>
+      <Unknown index="175"/>
+      <Unknown index="176"/>
+      <Unknown index="177"/>
+      <Unknown index="178"/>
+      <Unknown index="179"/>
+      <Unknown index="180"/>
+      <Unknown index="181"/>
+      <Unknown index="182"/>
+      <Unknown index="183"/>
+      <Unknown index="184"/>
+      <Unknown index="185"/>
+      <Unknown index="186"/>
+      <Unknown index="187"/>
+      <Unknown index="188"/>
+      <Unknown index="210"/>
+      <Unknown index="211"/>
+      <Unknown index="212"/>
+      <Unknown index="213"/>
+      <Unknown index="214"/>
+      <Unknown index="215"/>
+      <Unknown index="216"/>
+      <Unknown index="217"/>
+      <Unknown index="218"/>
+      <Unknown index="219"/>
+      <Unknown index="220"/>
+      <Unknown index="221"/>
+      <Unknown index="222"/>
+      <Unknown index="223"/>
+      <Unknown index="224"/>
+      <Unknown index="225"/>
+      <Unknown index="226"/>
+      <Unknown index="227"/>
+      <Unknown index="228"/>
+      <Unknown index="229"/>
+      <Unknown index="230"/>
+      <Unknown index="231"/>
+      <Unknown index="232"/>
+      <Unknown index="233"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="58"/>
-      <Unknown index="59"/>
-      <Unknown index="60"/>
-      <Unknown index="61"/>
-      <Unknown index="62"/>
-      <Unknown index="63"/>
-      <Unknown index="64"/>
-      <Unknown index="65"/>
-      <Unknown index="66"/>
-      <Unknown index="67"/>
-      <Unknown index="68"/>
-      <Unknown index="69"/>
-      <Unknown index="70"/>
-      <Unknown index="71"/>
-      <Unknown index="72"/>
-      <Unknown index="73"/>
-      <Unknown index="74"/>
-      <Unknown index="75"/>
-      <Unknown index="76"/>
-      <Unknown index="77"/>
-      <Unknown index="78"/>
-      <Unknown index="79"/>
+      <Unknown index="148"/>
+      <Unknown index="149"/>
+      <Unknown index="150"/>
+      <Unknown index="151"/>
+      <Unknown index="152"/>
+      <Unknown index="153"/>
+      <Unknown index="154"/>
+      <Unknown index="155"/>
+      <Unknown index="156"/>
+      <Unknown index="157"/>
+      <Unknown index="158"/>
+      <Unknown index="159"/>
+      <Unknown index="160"/>
+      <Unknown index="161"/>
+      <Unknown index="162"/>
+      <Unknown index="163"/>
+      <Unknown index="164"/>
+      <Unknown index="165"/>
+      <Unknown index="166"/>
+      <Unknown index="167"/>
+      <Unknown index="168"/>
+      <Unknown index="169"/>
+      <Unknown index="170"/>
+      <Unknown index="171"/>
+      <Unknown index="172"/>
+      <Unknown index="173"/>
+      <Unknown index="174"/>
+      <Unknown index="175"/>
+      <Unknown index="176"/>
+      <Unknown index="177"/>
+      <Unknown index="178"/>
+      <Unknown index="179"/>
+      <Unknown index="180"/>
+      <Unknown index="181"/>
+      <Unknown index="182"/>
+      <Unknown index="183"/>
+      <Unknown index="184"/>
+      <Unknown index="185"/>
+      <Unknown index="186"/>
+      <Unknown index="187"/>
+      <Unknown index="188"/>
+      <Unknown index="189"/>
+      <Unknown index="190"/>
+      <Unknown index="191"/>
+      <Unknown index="192"/>
+      <Unknown index="193"/>
+      <Unknown index="194"/>
+      <Unknown index="195"/>
+      <Unknown index="196"/>
+      <Unknown index="197"/>
+      <Unknown index="198"/>
+      <Unknown index="199"/>
+      <Unknown index="210"/>
+      <Unknown index="211"/>
+      <Unknown index="212"/>
+      <Unknown index="213"/>
+      <Unknown index="214"/>
+      <Unknown index="215"/>
+      <Unknown index="216"/>
+      <Unknown index="217"/>
+      <Unknown index="218"/>
+      <Unknown index="219"/>
+      <Unknown index="220"/>
+      <Unknown index="221"/>
+      <Unknown index="222"/>
+      <Unknown index="223"/>
+      <Unknown index="224"/>
+      <Unknown index="225"/>
+      <Unknown index="226"/>
+      <Unknown index="227"/>
+      <Unknown index="228"/>
+      <Unknown index="229"/>
+      <Unknown index="230"/>
+      <Unknown index="231"/>
+      <Unknown index="232"/>
+      <Unknown index="233"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

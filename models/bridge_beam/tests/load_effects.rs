@@ -39,6 +39,18 @@ fn held(beam: Beam, loads: &[PointLoad], points: &[(f64, f64)], seconds: f64) ->
 const P: f64 = 1e5;
 const L: f64 = 25.0;
 
+/// The plain modal static moment at `x` of P at `a`: `Σ r_k P φ_k(a) / (M ω_k²)`, no correction.
+fn plain_static_moment(b: &Beam, x: f64, a: f64) -> f64 {
+    let n = b.mode_count();
+    let (mut m, mut v) = (vec![0.0; n], vec![0.0; n]);
+    b.section_modes(x, &mut m, &mut v);
+    let mut plain = 0.0;
+    b.for_each_mode(a, |k, phi| {
+        plain += m[k] * P * phi / (b.modal_mass() * b.omega(k).powi(2));
+    });
+    plain
+}
+
 #[test]
 fn a_static_load_at_midspan_gives_pl_over_4_and_p_over_2() {
     let load = [PointLoad {
@@ -54,13 +66,7 @@ fn a_static_load_at_midspan_gives_pl_over_4_and_p_over_2() {
     assert!(m_err.abs() < 1e-9 && v_err.abs() < 1e-9, "{e:?}");
     assert!(e.accel.abs() < 1e-9, "at rest: {e:?}");
     // Without the static correction, 10 modes miss the moment by more than 0.5 % (1/n²).
-    let b = beam(10, 0.05, 1);
-    let mut plain = 0.0;
-    let (mut m, mut v) = (vec![0.0; 10], vec![0.0; 10]);
-    b.section_modes(0.5 * L, &mut m, &mut v);
-    b.for_each_mode(0.5 * L, |k, phi| {
-        plain += m[k] * P * phi / (b.modal_mass() * b.omega(k).powi(2));
-    });
+    let plain = plain_static_moment(&beam(10, 0.05, 1), 0.5 * L, 0.5 * L);
     let plain_err = plain / (P * L / 4.0) - 1.0;
     println!("  the plain modal sum instead: {plain_err:.2e}");
     assert!(plain_err.abs() > 5e-3, "{plain_err}");
@@ -212,13 +218,7 @@ fn two_equal_spans_under_p_at_mid_span_1() {
     // The modes and section modes themselves: the plain modal static moment at the support
     // converges to −3PL/32 (40 modes: within 1 %).
     let b = beam(40, 0.0, 2);
-    let (mut m, mut v) = (vec![0.0; 40], vec![0.0; 40]);
-    b.section_modes(L, &mut m, &mut v);
-    let mut plain = 0.0;
-    b.for_each_mode(0.5 * L, |k, phi| {
-        plain += m[k] * P * phi / (b.modal_mass() * b.omega(k).powi(2));
-    });
-    let err = plain / (-3.0 * P * L / 32.0) - 1.0;
+    let err = plain_static_moment(&b, L, 0.5 * L) / (-3.0 * P * L / 32.0) - 1.0;
     println!("  plain modal support moment, 40 modes: {err:.2e}");
     assert!(err.abs() < 1e-2, "{err}");
     // And the deflection under the load: 23PL³/1536EI (two equal spans, P at mid-span 1).
@@ -241,26 +241,18 @@ fn the_monitor_point_defaults_to_midspan_of_the_first_span() {
     })
     .unwrap();
     assert_eq!(b.monitor_point(), (12.5, 0.0));
-    let bad = BeamParams {
-        x_mon: 70.0,
-        spans: 2,
-        l2: 40.0,
-        ..BeamParams::default()
-    };
-    assert!(
-        Beam::new(bad)
-            .unwrap_err()
-            .to_string()
-            .contains("x_mon = 70")
-    );
-    let bad = BeamParams {
-        spans: 4,
-        ..BeamParams::default()
-    };
-    assert!(
-        Beam::new(bad)
-            .unwrap_err()
-            .to_string()
-            .contains("spans = 4")
-    );
+    for (x_mon, spans, l2, named) in [
+        (70.0, 2, 40.0, "x_mon = 70"),
+        (1.0, 4, 25.0, "spans = 4"),
+        (1.0, 2, -3.0, "L2 = -3"),
+    ] {
+        let bad = BeamParams {
+            x_mon,
+            spans,
+            l2,
+            ..BeamParams::default()
+        };
+        let message = Beam::new(bad).unwrap_err().to_string();
+        assert!(message.contains(named), "{message}");
+    }
 }

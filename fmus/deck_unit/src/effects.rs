@@ -38,10 +38,15 @@ impl Default for Sections {
     }
 }
 
+/// Whether a section at `x` is in use: not negative (a NaN is, and the check refuses it).
+fn in_use(x: f64) -> bool {
+    x >= 0.0 || x.is_nan()
+}
+
 impl Sections {
     /// The sections in use, by index.
     fn used(&self) -> impl Iterator<Item = usize> + '_ {
-        (0..SECTIONS).filter(|&i| !(self.x[i] < 0.0))
+        (0..SECTIONS).filter(|&i| in_use(self.x[i]))
     }
 
     /// Every section in use lies on `deck`; an error names the parameters and their values.
@@ -101,10 +106,10 @@ impl LoadEffects {
         self.per_width_mon = mon.moment_per_width;
         let mut at = values[1..].iter();
         for i in 0..SECTIONS {
-            let e = if sections.x[i] < 0.0 {
-                Effects::default()
-            } else {
+            let e = if in_use(sections.x[i]) {
                 *at.next().expect("one point per section in use")
+            } else {
+                Effects::default()
             };
             (self.w_sec[i], self.m_sec[i]) = (e.w, e.moment);
             (self.v_sec[i], self.a_sec[i]) = (e.shear, e.accel);

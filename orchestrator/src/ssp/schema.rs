@@ -51,6 +51,22 @@ pub struct Ssd {
         skip_serializing_if = "Option::is_none"
     )]
     pub xmlns_ssv: Option<String>,
+    /// `xmlns:cosim` (written only): on the root, with every other declaration, because
+    /// libcosim reads each child of an annotation's element as content, an attribute too.
+    #[serde(
+        rename = "@xmlns:cosim",
+        default,
+        skip_serializing_if = "Option::is_none"
+    )]
+    pub xmlns_cosim: Option<String>,
+    /// `xmlns:osp` (written only): on the root, where libcosim's parser does not walk it as
+    /// an `osp:Algorithm` child (it refused a declaration there: "Unknown algorithm").
+    #[serde(
+        rename = "@xmlns:osp",
+        default,
+        skip_serializing_if = "Option::is_none"
+    )]
+    pub xmlns_osp: Option<String>,
     /// `1.0`.
     #[serde(rename = "@version")]
     pub version: String,
@@ -495,13 +511,6 @@ pub struct Annotation {
 /// `<osp:Algorithm>`: libcosim's master algorithm of a system.
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 pub struct OspAlgorithm {
-    /// `xmlns:osp` (written only).
-    #[serde(
-        rename = "@xmlns:osp",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
-    pub xmlns: Option<String>,
     /// `<osp:FixedStepAlgorithm baseStepSize=…>`.
     #[serde(
         rename(
@@ -525,13 +534,6 @@ pub struct OspFixedStep {
 /// The communication step of this project's annotation.
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 pub struct StepAnnotation {
-    /// `xmlns:cosim` (written only).
-    #[serde(
-        rename = "@xmlns:cosim",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
-    pub xmlns: Option<String>,
     /// Communication step (s).
     #[serde(rename = "@stepSize", default, skip_serializing_if = "Option::is_none")]
     pub step_size: Option<f64>,

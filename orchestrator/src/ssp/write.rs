@@ -6,7 +6,9 @@
 //! for enumerations), connections between component connectors, parameter bindings (inline
 //! `ssv:ParameterSet`, or one `.ssv` file per component; enumerations by item name), and
 //! `ssd:DefaultExperiment` with the step in this project's annotation and in libcosim's
-//! (`com.opensimulationplatform`, `osp:FixedStepAlgorithm baseStepSize`). fmpy fails on an input connector that no
+//! (`com.opensimulationplatform`, `osp:FixedStepAlgorithm baseStepSize`). Every namespace
+//! is declared on the root: libcosim walks each child of `osp:Algorithm` as an algorithm,
+//! and Boost's property tree holds a declaration there as one more child. fmpy fails on an input connector that no
 //! connection feeds, so writing one is an error here ([`SspError::NotPortable`]): leave such
 //! inputs undeclared and they keep their start values in both masters.
 //!
@@ -234,7 +236,6 @@ fn ssd_document(
                         schema::Annotation {
                             annotation_type: schema::STEP_ANNOTATION.into(),
                             experiment: Some(schema::StepAnnotation {
-                                xmlns: Some(schema::NS_COSIM.into()),
                                 step_size: Some(step),
                             }),
                             osp_algorithm: None,
@@ -244,7 +245,6 @@ fn ssd_document(
                             annotation_type: schema::OSP_ANNOTATION.into(),
                             experiment: None,
                             osp_algorithm: Some(schema::OspAlgorithm {
-                                xmlns: Some(schema::NS_OSP.into()),
                                 fixed_step: Some(schema::OspFixedStep {
                                     base_step_size: step,
                                 }),
@@ -258,6 +258,9 @@ fn ssd_document(
         xmlns_ssd: Some(schema::NS_SSD.into()),
         xmlns_ssc: Some(schema::NS_SSC.into()),
         xmlns_ssv: Some(schema::NS_SSV.into()),
+        // Declared on the root even without a step annotation: one fixed header.
+        xmlns_cosim: Some(schema::NS_COSIM.into()),
+        xmlns_osp: Some(schema::NS_OSP.into()),
         version: "1.0".into(),
         name: system.name.clone(),
         generation_tool: Some("bridge-cosim orchestrator".into()),

@@ -9,6 +9,7 @@ use orchestrator::master::{self, MasterError, MemoryRecorder, Options};
 use orchestrator::results::CsvRecorder;
 use orchestrator::ssp::{self, ParameterStyle, System};
 
+use crate::support::assert_archive_xml_well_formed;
 use crate::textual::textual_fmu;
 
 fn system_of(fmu: &Path, names: &[&str]) -> System {
@@ -229,11 +230,15 @@ fn written_ssps_carry_the_step_where_libcosim_reads_it_and_enumerations_as_such(
         xml.contains(r#"<ssc:Annotation type="com.opensimulationplatform">"#)
             && xml.contains(r#"<osp:FixedStepAlgorithm baseStepSize="0.125"/>"#)
             && xml.contains(r#"xmlns:osp="http://opensimulationplatform.com/SSP/OSPAnnotations""#)
+            // Declared on the root: libcosim refuses a declaration on `osp:Algorithm`.
+            && xml.contains("<osp:Algorithm>")
+            && xml.lines().nth(1).is_some_and(|root| root.contains("xmlns:osp="))
             && xml.contains("<ssc:Enumeration/>")
             && xml.contains(r#"<ssv:Enumeration value="Option 3"/>"#)
             && !xml.contains("example.invalid"),
         "{xml}"
     );
+    assert_eq!(assert_archive_xml_well_formed(&path), 1);
     let read = ssp::read(&path).unwrap();
     assert_eq!(read.experiment.step, Some(0.125));
     assert_eq!(

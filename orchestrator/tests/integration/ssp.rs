@@ -6,7 +6,7 @@ use std::path::{Path, PathBuf};
 use orchestrator::fmu::{CheckOptions, Limit, Limits};
 use orchestrator::ssp::{self, ParameterStyle, SspError, System, Value};
 
-use crate::support::{description_xml, packaged_fmu, write_zip};
+use crate::support::{assert_archive_xml_well_formed, description_xml, packaged_fmu, write_zip};
 
 /// An FMU with only a description (enough for every check before loading).
 fn interface_fmu(dir: &Path, id: &str) -> PathBuf {
@@ -251,6 +251,9 @@ fn written_ssp_reads_back_the_same_system() {
             .filter(|n| n.as_ref().is_ok_and(|n| n.ends_with(".fmu")))
             .count();
         assert_eq!(fmus, 1);
+        // Well-formed to a strict parser: the SSD, and each .ssv of the Ssv style.
+        let documents = assert_archive_xml_well_formed(&path);
+        assert_eq!(documents, if style == ParameterStyle::Ssv { 3 } else { 1 });
         // Namespaces as fmpy's SSP 1.0 schema wants them (checked there with lxml; these are
         // the places a local-name reader cannot notice).
         let mut ssd = String::new();

@@ -128,3 +128,108 @@ pub(crate) fn write_zip_owned(dir: &Path, name: &str, entries: &[(String, Vec<u8
         .collect();
     write_zip(dir, name, &borrowed)
 }
+
+/// Fail unless `xml` is a well-formed XML 1.0 document whose element and attribute prefixes
+/// are all declared, as a strict parser (expat, libxml2, Boost's XML) needs it: one root
+/// element, matched end tags, no `--` inside a comment, no repeated attribute, no unbound
+/// prefix. `what` names the document in the failure.
+pub(crate) fn assert_well_formed(xml: &str, what: &str) {
+    use quick_xml::events::Event;
+    use quick_xml::name::ResolveResult;
+    let mut reader = quick_xml::NsReader::from_str(xml);
+    reader.config_mut().enable_all_checks(true);
+    let (mut depth, mut roots) = (0usize, 0usize);
+    loop {
+        let position = reader.buffer_position();
+        let (namespace, event) = reader
+            .read_resolved_event()
+            .unwrap_or_else(|e| panic!("{what} is not well-formed at byte {position}: {e}"));
+        let element = match &event {
+            Event::Start(e) | Event::Empty(e) => e.clone(),
+            Event::End(_) => {
+                depth -= 1;
+                continue;
+            }
+            Event::Text(t) if depth == 0 => {
+                let text = t.unescape().unwrap_or_default();
+                assert!(
+                    text.trim().is_empty(),
+                    "{what}: text outside the root element"
+                );
+                continue;
+            }
+            Event::Eof => break,
+            _ => continue,
+        };
+        if depth == 0 {
+            roots += 1;
+        }
+        if matches!(event, Event::Start(_)) {
+            depth += 1;
+        }
+        let name = String::from_utf8_lossy(element.name().as_ref()).into_owned();
+        assert!(
+            !matches!(namespace, ResolveResult::Unknown(_)),
+            "{what}: the prefix of <{name}> is not declared"
+        );
+        for attribute in element.attributes() {
+            let attribute =
+                attribute.unwrap_or_else(|e| panic!("{what}: an attribute of <{name}>: {e}"));
+            let key = attribute.key;
+            let (namespace, _) = reader.resolve_attribute(key);
+            assert!(
+                !matches!(namespace, ResolveResult::Unknown(_)),
+                "{what}: the prefix of attribute {} of <{name}> is not declared",
+                String::from_utf8_lossy(key.as_ref())
+            );
+        }
+    }
+    assert_eq!(depth, 0, "{what}: an element is not closed");
+    assert_eq!(roots, 1, "{what}: {roots} root elements");
+}
+
+/// Every `.ssd`, `.ssv`, `.ssm` and `.xml` entry of the zip archive at `path`, checked with
+/// [`assert_well_formed`]; returns how many were checked.
+pub(crate) fn assert_archive_xml_well_formed(path: &Path) -> usize {
+    let mut zip = zip::ZipArchive::new(std::fs::File::open(path).expect("open archive"))
+        .expect("read archive");
+    let names: Vec<String> = zip
+        .file_names()
+        .filter_map(|n| n.ok().map(|n| n.into_owned()))
+        .collect();
+    let mut checked = 0;
+    for name in names {
+        let xml = [".ssd", ".ssv", ".ssm", ".xml"]
+            .iter()
+            .any(|suffix| name.ends_with(suffix));
+        if xml {
+            let mut text = String::new();
+            std::io::Read::read_to_string(&mut zip.by_name(&name).unwrap(), &mut text)
+                .unwrap_or_else(|e| panic!("{}!{name} is not UTF-8: {e}", path.display()));
+            assert_well_formed(&text, &format!("{}!{name}", path.display()));
+            checked += 1;
+        }
+    }
+    checked
+}
+
+#[test]
+fn the_well_formedness_check_refuses_what_strict_parsers_refuse() {
+    let bad = [
+        "<!-- a -- b --><a/>",
+        "<a><b></a></b>",
+        "<a/><b/>",
+        r#"<a x="1" x="2"/>"#,
+        "<p:a/>",
+        r#"<a p:x="1"/>"#,
+        "<a>",
+    ];
+    for xml in bad {
+        let refused = std::panic::catch_unwind(|| assert_well_formed(xml, "test"));
+        assert!(refused.is_err(), "accepted {xml:?}");
+    }
+    assert_well_formed(
+        r#"<?xml version="1.0"?><!-- fine --><p:a xmlns:p="urn:x" p:y="1"><b/></p:a>"#,
+        "test",
+    );
+}

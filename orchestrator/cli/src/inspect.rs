@@ -37,6 +37,24 @@ pub(crate) fn main(args: Args) -> Result<ExitCode> {
     if let Some(description) = &md.description {
         println!("  description  {description}");
     }
+    let platforms = crate::readers::platforms(&args.fmu)?;
+    println!("  platforms    {}", platforms.join(", "));
+    let strings = match &md3 {
+        Some(m) => m.variables().iter().any(|v| v.type_name() == "String"),
+        None => md
+            .variables()
+            .iter()
+            .any(|v| v.data_type() == Some(fmi2_schema::DataType::String)),
+    };
+    let facts = crate::readers::Facts {
+        fmi3: md3.is_some(),
+        platforms,
+        strings,
+    };
+    println!("  read by (as tested, docs/interop.md):");
+    for line in crate::readers::lines(&facts) {
+        println!("    {line}");
+    }
     match (
         &md.co_simulation,
         md3.as_ref().and_then(|m| m.co_simulation.as_ref()),

@@ -18,6 +18,7 @@ mod bench;
 mod inspect;
 mod output;
 mod plot;
+mod readers;
 mod run;
 mod signals;
 mod study;

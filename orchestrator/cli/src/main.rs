@@ -121,6 +121,11 @@ fn main() -> ExitCode {
                         cause
                             .downcast_ref::<bridge_study::runner::RunError>()
                             .and_then(|e| e.master_error())
+                            .or_else(|| {
+                                cause
+                                    .downcast_ref::<bridge_study::api::ApiError>()
+                                    .and_then(|e| e.master_error())
+                            })
                     });
                     matches!(master, Some(MasterError::Failed { .. }))
                 });

@@ -3,7 +3,6 @@
 use bridge_study::dissertation::{TABLE_14, TABLE_15, TABLE_23};
 use bridge_study::plate::{Plate, PlateParams};
 use bridge_study::static_reference::{WheelLoads, worst_position};
-use bridge_study::truck_model::TruckParams;
 
 fn main() {
     const INCH: f64 = 0.0254;
@@ -19,10 +18,13 @@ fn main() {
         let a = plate.params().a;
         let one = WheelLoads::in_line(&[0.0], &[10_000.0 * LBF], 0.0, 6);
         let two = WheelLoads::in_line(&[0.0, -10.0 * FOOT], &[10_000.0 * LBF; 2], 0.0, 6);
-        let truck = WheelLoads::static_truck(&TruckParams::default(), 0.0).expect("truck");
-        let r1 = worst_position(&plate, &one, 0.5 * a, 0.0, 0.25);
-        let r2 = worst_position(&plate, &two, 0.5 * a, 0.0, 0.25);
-        let rt = worst_position(&plate, &truck, 0.5 * a, 0.0, 0.25);
+        let truck = bridge_study::Vehicle::default()
+            .model()
+            .and_then(|m| m.static_loads(0.0))
+            .expect("truck");
+        let r1 = worst_position(&plate, a, &one, 0.25);
+        let r2 = worst_position(&plate, a, &two, 0.25);
+        let rt = worst_position(&plate, a, &truck, 0.25);
         println!(
             "modes {m:2} x {n:2}: one load {:.4} in (table 14: {}), two loads {:.4} in (table 15: {}), \
              HS20-44 {:.4} in at front = {:.2} m (table 23: {})",

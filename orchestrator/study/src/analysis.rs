@@ -139,7 +139,7 @@ mod tests {
 
     #[test]
     fn peaks_count_only_while_the_wheel_is_on_the_deck() {
-        let plan = truck_case(&StudyConfig::default(), Coupling::OneWay, 40.0, 1);
+        let plan = truck_case(&StudyConfig::default(), Coupling::OneWay, 40.0, 1).unwrap();
         let columns = plan.record.clone();
         let mut m = CaseMetrics::new(&plan, &columns, 30.0).unwrap();
         let mut row = vec![0.0; columns.len()];

@@ -1,4 +1,12 @@
-//! The study's configuration, with an embedded default for every option.
+//! The study's configuration: these types are the study file's schema, with an embedded
+//! default for every key.
+//!
+//! One set of serde types is the only description of a study: the study file
+//! (`cosim study --config`, [`crate::file`]), `--set KEY=VALUE`, `--write-config` (its
+//! comments are these doc comments, through the derived JSON schema) and the key table of
+//! `docs/study.md` all come from them. Every table refuses a key it does not have
+//! (`deny_unknown_fields`); the bridge and the vehicle are tagged by `kind`, so a key of
+//! another kind is refused by the types.
 //!
 //! The defaults are chapter VII of the dissertation: the T-beam deck (`PlateParams::default`,
 //! with D1 = 0, see below), one HS20-44 truck (appendix A) on the centre line, a very good
@@ -8,14 +16,6 @@
 //! it reaches the deck, 2 % modal damping of the deck, 8 × 6 deck modes, a 1 ms
 //! communication step.
 //!
-//! Bridge: the Levy plate (`bridge_plate`, chapter V) by default; `Bridge::Fe` runs the same
-//! cases on the finite-element deck (`bridge_fe`, chapter VI), by default the detailed T-beam
-//! model (model 2: slab shell, eccentric girders and diaphragms), since that is the NISA model
-//! of the dissertation's table 24 (its table 18 used NISA's orthotropic plate only for one
-//! load). The FE mesh 20 × 8 with 20 modes: the T-beam's ten lowest frequencies are within
-//! 0.4 % and its centre deflection under a truck within 0.5 % of a 40 × 16 mesh, and a deck
-//! builds in about 0.1 s, once per case.
-//!
 //! D1: chapter VII's ν = 0.2 gives D1 = ν·Dy > H, a negative twisting rigidity (DESIGN.md
 //! errata). The study takes D1 = 0 (Dxy = H/2) and reports the sensitivity to D1 = H
 //! (Dxy = 0): on the centre line the answer depends on the bending modes, hardly on twist.
@@ -23,14 +23,18 @@
 use std::fmt;
 use std::str::FromStr;
 
-use beam::BeamParams;
-use plate::PlateParams;
-use truck_model::TruckParams;
+use schemars::JsonSchema;
+use serde::{Deserialize, Serialize};
 use us_customary::MPH;
-use vehicle::VehicleParams;
 
-/// How the truck and the deck are coupled.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub use crate::bridges::{Bridge, BridgeKind};
+pub use crate::vehicles::Vehicle;
+
+/// How the vehicle and the deck are coupled.
+#[derive(
+    Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize, JsonSchema,
+)]
+#[serde(rename_all = "kebab-case")]
 pub enum Coupling {
     /// Deck deflection fed back to the tires: vehicle–bridge interaction.
     TwoWay,
@@ -71,219 +75,161 @@ impl FromStr for Coupling {
     }
 }
 
-/// The bridge unit the cases run on.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
-pub enum Bridge {
-    /// `bridge_plate`: the orthotropic Levy plate.
-    Plate,
-    /// `bridge_fe`: the finite-element deck of [`FeSpec`].
-    Fe,
-    /// `bridge_beam`: the simply supported Euler–Bernoulli beam of [`StudyConfig::beam`]
-    /// (no width: the wheels' lateral positions are not read).
-    Beam,
+/// An ISO 8608 road class.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
+#[allow(missing_docs)]
+pub enum IsoClass {
+    A,
+    B,
+    C,
+    D,
+    E,
+    F,
+    G,
+    H,
 }
 
-/// The wheels of the `truck_hs20` unit: as many as the truck model reports tire forces.
-pub const HS20_WHEELS: usize = wheel_count(truck_model::Truck::tire_forces);
-
-const fn wheel_count<const N: usize>(_: fn(&truck_model::Truck) -> [f64; N]) -> usize {
-    N
+/// How the road profile is generated.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize, JsonSchema)]
+#[serde(rename_all = "lowercase")]
+pub enum RoadMethod {
+    /// White noise through the dissertation's first-order recursive filter.
+    #[default]
+    Filter,
+    /// Spectral representation (a sum of cosines).
+    Spectral,
 }
 
-/// The vehicle of every case. The study, its wiring and its metrics follow its wheels
-/// ([`StudyConfig::wheels`]): they pair into axles (left, right), numbered from the front.
-#[derive(Debug, Clone, PartialEq)]
-pub enum Vehicle {
-    /// `truck_hs20`: the dissertation's tractor–semitrailer, with [`StudyConfig::truck`].
-    Hs20,
-    /// The `vehicle` unit (1–5 axles, two wheels each) with these parameters; `name` is the
-    /// preset's (`examples/vehicles/<name>.ssv`) or `custom`.
-    Unit {
-        /// Preset name, or `custom`.
-        name: String,
-        /// The unit's parameters (`speed`, `x0`, `y0` are set per case).
-        params: Box<VehicleParams>,
-    },
-}
-
-/// Damping ratio of each tire in the tire-damping side study when the study's tires are
-/// undamped (ours: the seed's truck has none; 5 % of critical is a damped rubber tire's
-/// order of magnitude, its effect on the deck being the point, not the value).
-pub const TIRE_DAMPING_RATIO: f64 = 0.05;
-
-/// The recorded column of axle `axle`'s (from 0) left tire force, `truck.F_tire[2·axle + 1]`.
-pub fn left_tire(axle: usize) -> String {
-    format!("truck.F_tire[{}]", 2 * axle + 1)
-}
-
-impl Bridge {
-    /// Name used in case names, file names and the report.
-    pub fn name(self) -> &'static str {
-        match self {
-            Bridge::Plate => "plate",
-            Bridge::Fe => "fe",
-            Bridge::Beam => "beam",
-        }
-    }
-
-    /// Model identifier of the unit.
-    pub fn fmu(self) -> &'static str {
-        match self {
-            Bridge::Plate => "bridge_plate",
-            Bridge::Fe => "bridge_fe",
-            Bridge::Beam => "bridge_beam",
-        }
-    }
-}
-
-impl fmt::Display for Bridge {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(self.name())
-    }
-}
-
-/// The finite-element deck of the `bridge_fe` cases (its FMI parameters `model`, `nx`, `ny`,
-/// `modes` and, for the T-beam, its layout; the deck data are [`StudyConfig::deck`]).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct FeSpec {
-    /// 1 = orthotropic plate, 2 = T-beam.
-    pub model: i32,
-    /// Elements along the span.
-    pub nx: usize,
-    /// Elements across the width.
-    pub ny: usize,
-    /// Modes kept.
-    pub modes: usize,
-    /// The T-beam's girders, diaphragms and concrete (model 2).
-    pub section: fe::TBeamSection,
-}
-
-impl Default for FeSpec {
-    /// The T-beam model on 20 × 8 elements with 20 modes (see the module text), the chapter
-    /// VII section.
-    fn default() -> Self {
-        Self {
-            model: 2,
-            nx: 20,
-            ny: 8,
-            modes: 20,
-            section: fe::TBeamSection::default(),
-        }
-    }
-}
-
-impl FeSpec {
-    /// The structural model (`model` with this section for the T-beam).
-    pub fn deck_model(&self) -> Result<fe::DeckModel, StudyError> {
-        Ok(match fe::DeckModel::from_code(self.model)? {
-            fe::DeckModel::TBeam(_) => fe::DeckModel::TBeam(self.section),
-            other => other,
-        })
-    }
-
-    /// The model crate's parameters of this deck.
-    pub fn params(&self, deck: &PlateParams) -> Result<fe::FeParams, StudyError> {
-        Ok(fe::FeParams {
-            deck: deck.clone(),
-            model: self.deck_model()?,
-            nx: self.nx,
-            ny: self.ny,
-            modes: self.modes,
-        })
-    }
-}
-
-/// The road surface of every case (the FMI parameters of the `road` unit).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct RoadSpec {
-    /// Roughness coefficient A (m³/cycle); table 1 "very good" is 2–8e-6.
+/// The road surface of every case (the FMI parameters of the `road` unit) and its
+/// realizations.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields, default)]
+pub struct Road {
+    /// Roughness coefficient A (m³/cycle), in (0, 0.1]; 2e-6 to 8e-6 is a very good road
+    /// (the dissertation's table 1).
     pub roughness: f64,
-    /// 0 = use `roughness`; 1…8 = ISO 8608 class A…H.
-    pub iso_class: i32,
-    /// 1 = the dissertation's recursive filter, 2 = spectral representation.
-    pub method: i32,
-    /// Sample spacing (m); the dissertation used 34.298 m / 2048 = 0.0167 m.
+    /// An ISO 8608 class "A" to "H" instead of `roughness` (the class sets A).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub iso_class: Option<IsoClass>,
+    /// Generation: "filter" (the dissertation's recursive filter) or "spectral".
+    pub method: RoadMethod,
+    /// Sample spacing (length), in [0.1mm, 1m]; the dissertation's is 34.298 m / 2048.
+    #[serde(deserialize_with = "crate::units::length")]
+    #[schemars(with = "crate::units::Length")]
     pub spacing: f64,
-    /// Remove the least-squares line of each generated track.
+    /// Remove the least-squares line of each generated road.
     pub detrend: bool,
+    /// Road realizations per speed, 1 to 10000: seeds first_seed, first_seed + 1, …
+    pub realizations: u32,
+    /// First road seed; the last must stay below 2147483647.
+    pub first_seed: u32,
+    /// Road before the deck where the vehicle starts (length), in [0m, 10000m].
+    #[serde(deserialize_with = "crate::units::length")]
+    #[schemars(with = "crate::units::Length")]
+    pub approach: f64,
 }
 
-impl Default for RoadSpec {
+impl Default for Road {
     fn default() -> Self {
         Self {
             roughness: 5e-6,
-            iso_class: 0,
-            method: 1,
+            iso_class: None,
+            method: RoadMethod::Filter,
             spacing: 34.298 / 2048.0,
             detrend: false,
+            realizations: 5,
+            first_seed: 1,
+            approach: 50.0,
         }
     }
 }
 
-/// Everything `cosim study` runs.
-#[derive(Debug, Clone, PartialEq)]
+impl Road {
+    /// The `road` unit's `iso_class`: 0 (use A) or 1…8.
+    pub fn iso_code(&self) -> i32 {
+        self.iso_class.map_or(0, |c| c as i32 + 1)
+    }
+
+    /// The `road` unit's `method`: 1 filter, 2 spectral.
+    pub fn method_code(&self) -> i32 {
+        match self.method {
+            RoadMethod::Filter => 1,
+            RoadMethod::Spectral => 2,
+        }
+    }
+}
+
+/// Everything `cosim study` runs: the study file's top level.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields, default)]
 pub struct StudyConfig {
-    /// The deck (SI), with its modes and damping.
-    pub deck: PlateParams,
-    /// The truck (SI); `speed`, `x0` and `y0` are set per case.
-    pub truck: TruckParams,
-    /// Truck speeds (mph).
+    /// Vehicle speeds (mph), each in [1, 200].
+    #[serde(rename = "speeds")]
     pub speeds_mph: Vec<f64>,
-    /// Road surface.
-    pub road: RoadSpec,
-    /// Road realizations: one case per seed and speed.
-    pub seeds: Vec<u32>,
-    /// Road length before the deck, where the truck starts (m).
-    pub approach: f64,
-    /// Couplings to run.
+    /// Couplings to run: "two-way" (vehicle–bridge interaction), "one-way" (tire forces of
+    /// the rigid road as moving loads), "peak-load" (the dissertation's method).
     pub couplings: Vec<Coupling>,
-    /// Communication step (s).
+    /// Communication step (s), in [0.00001, 0.01].
     pub step: f64,
-    /// Lateral offset of the truck's centre line from the deck's (m, +y left).
+    /// Coupling algorithm of the master: "jacobi" (explicit, the default), "gauss-seidel" or
+    /// "iterative" (its options on the command line, `cosim study --help`).
+    pub algorithm: String,
+    /// Lateral offset of the vehicle's centre line from the deck's (length, + left); every
+    /// wheel must stay on the deck.
+    #[serde(deserialize_with = "crate::units::length")]
+    #[schemars(with = "crate::units::Length")]
     pub lateral_offset: f64,
-    /// Percentile reported over road realizations (0–100).
+    /// Percentile reported over the road realizations, in [0, 100].
     pub percentile: f64,
-    /// Speed of the dissertation's "static" crawl (mph).
+    /// Speed of the dissertation's "static" crawl (mph), in [1, 200].
+    #[serde(rename = "crawl_speed")]
     pub crawl_mph: f64,
-    /// The bridge unit of every case.
+    /// Run the side studies (tables 14 and 15, the D1 sensitivity, the tire-damping runs).
+    pub side_studies: bool,
+    /// The road surface and its realizations.
+    pub road: Road,
+    /// The bridge unit of every case, by `kind` (default "plate").
+    #[serde(deserialize_with = "kind_or_default")]
     pub bridge: Bridge,
-    /// The finite-element deck, for [`Bridge::Fe`].
-    pub fe: FeSpec,
-    /// The beam, for [`Bridge::Beam`].
-    pub beam: BeamParams,
-    /// The vehicle: the HS20 truck ([`Self::truck`]) or a `vehicle` unit.
+    /// The vehicle of every case, by `kind` (default "hs20").
+    #[serde(deserialize_with = "kind_or_default")]
     pub vehicle: Vehicle,
 }
 
 impl Default for StudyConfig {
     fn default() -> Self {
         Self {
-            // 8 × 6 modes, the bridge_plate unit's default: the static deflection under a load
-            // converges to < 1 % (8 × 4 misses it by up to 1.5 %).
-            deck: PlateParams {
-                zeta: 0.02,
-                modes_n: 6,
-                ..PlateParams::default()
-            },
-            truck: TruckParams::default(),
             speeds_mph: (0..=10).map(|k| 40.0 + 5.0 * k as f64).collect(),
-            road: RoadSpec::default(),
-            seeds: (1..=5).collect(),
-            approach: 50.0,
             couplings: Coupling::ALL.to_vec(),
             step: 1e-3,
+            algorithm: "jacobi".to_owned(),
             lateral_offset: 0.0,
             percentile: 90.0,
             crawl_mph: 5.0,
-            bridge: Bridge::Plate,
-            fe: FeSpec::default(),
-            beam: BeamParams {
-                zeta: 0.02,
-                ..BeamParams::default()
-            },
-            vehicle: Vehicle::Hs20,
+            side_studies: true,
+            road: Road::default(),
+            bridge: Bridge::default(),
+            vehicle: Vehicle::default(),
         }
     }
+}
+
+/// A table tagged by `kind`, the default's kind when the table gives none (so `[bridge]`
+/// with a span alone, or `--set bridge.zeta=0`, is the default plate's).
+fn kind_or_default<'de, D, T>(d: D) -> Result<T, D::Error>
+where
+    D: serde::Deserializer<'de>,
+    T: Default + Serialize + serde::de::DeserializeOwned,
+{
+    use serde::de::Error;
+    let mut table = toml::Table::deserialize(d)?;
+    if !table.contains_key("kind") {
+        let default = toml::Value::try_from(T::default()).map_err(D::Error::custom)?;
+        if let Some(kind) = default.get("kind") {
+            table.insert("kind".into(), kind.clone());
+        }
+    }
+    T::deserialize(toml::Value::Table(table)).map_err(|e| D::Error::custom(e.message().trim()))
 }
 
 /// A configuration the study cannot run, or a failure of its own computations.
@@ -292,41 +238,25 @@ pub enum StudyError {
     /// A coupling name that is not one of `two-way`, `one-way`, `peak-load`.
     #[error("unknown coupling {0:?} (expected two-way, one-way or peak-load)")]
     UnknownCoupling(String),
-    /// An option outside its range, named as the user typed it (`--lateral-offset`).
+    /// A key outside its range, named as the study file names it (`bridge.zeta`).
     #[error("{name} = {value}: {reason}")]
     InvalidOption {
-        /// Option name as on the command line.
-        name: &'static str,
+        /// The study file's dotted key.
+        name: String,
         /// The value given, in the user's units.
         value: String,
         /// What is required, or what the value would do.
         reason: String,
     },
-    /// The deck parameters are refused by the plate model (the reason is the source).
-    #[error("deck parameters")]
-    Deck(#[from] plate::PlateError),
-    /// The finite-element deck cannot be built (the reason is the source).
-    #[error("finite-element deck")]
-    Fe(#[from] fe::FeError),
-    /// The beam parameters are refused by the beam model (the reason is the source).
-    #[error("beam parameters")]
-    Beam(#[from] beam::BeamError),
-    /// The truck parameters are refused by the truck model (the reason is the source).
-    #[error("truck parameters")]
-    Truck(#[from] truck_model::TruckError),
-    /// A `vehicle` unit parameter outside its range, by its FMI name (`k_susp[2]`).
-    #[error("vehicle parameter {name} = {value}: {reason}")]
-    InvalidVehicle {
-        /// FMI name of the parameter.
-        name: String,
-        /// The value given (SI).
-        value: String,
-        /// What is required.
-        reason: String,
+    /// A model refused its parameters (the reason is the source).
+    #[error("{what}")]
+    Model {
+        /// Which model.
+        what: &'static str,
+        /// Its error.
+        #[source]
+        cause: Box<dyn std::error::Error + Send + Sync>,
     },
-    /// The `vehicle` unit's parameters are refused by its model (the reason is the source).
-    #[error("vehicle parameters")]
-    Vehicle(#[from] vehicle::VehicleError),
     /// A result history lacks a column the analysis needs.
     #[error("results of case {case}: no column {column}")]
     MissingColumn {
@@ -335,320 +265,190 @@ pub enum StudyError {
         /// Column name.
         column: String,
     },
+    /// A case needs values the study does not have (one per axle, one per wheel).
+    #[error("case {case}: {reason}")]
+    Inconsistent {
+        /// The case.
+        case: String,
+        /// What does not fit.
+        reason: String,
+    },
 }
 
-/// The command-line option of a deck parameter the plate model names by its field.
-fn deck_option(field: &str) -> &'static str {
-    match field {
-        "a" => "--span",
-        "b" => "--width",
-        "h" => "--thickness",
-        "rho" => "--rho",
-        "dx" => "--dx",
-        "dy" => "--dy",
-        "h_torsion" => "--h-torsion",
-        "d1" => "--d1",
-        "zeta" => "--zeta",
-        "modes_m" => "--modes-m",
-        "modes_n" => "--modes-n",
-        "x_mon" => "bridge.monitor_x",
-        "y_mon" => "bridge.monitor_y",
-        _ => "deck",
+impl StudyError {
+    /// A key's value outside its range.
+    pub fn invalid(name: impl Into<String>, value: impl fmt::Display, reason: String) -> Self {
+        StudyError::InvalidOption {
+            name: name.into(),
+            value: value.to_string(),
+            reason,
+        }
+    }
+
+    /// A model's refusal of parameters that passed the study's own checks.
+    pub fn model(
+        what: &'static str,
+        cause: impl std::error::Error + Send + Sync + 'static,
+    ) -> Self {
+        StudyError::Model {
+            what,
+            cause: Box::new(cause),
+        }
     }
 }
 
-/// The study file's key of a T-beam section parameter the FE model names by its field.
-fn section_option(field: &str) -> &'static str {
-    match field {
-        "girders" => "bridge.girders",
-        "girder_web_width" => "bridge.girder_width",
-        "girder_web_height" => "bridge.girder_height",
-        "diaphragms" => "bridge.diaphragms",
-        "diaphragm_web_width" => "bridge.diaphragm_width",
-        "diaphragm_web_height" => "bridge.diaphragm_height",
-        "e" => "bridge.youngs_modulus",
-        "nu" => "bridge.poisson",
-        _ => "T-beam section",
-    }
-}
-
-/// The command-line option of a beam parameter the beam model names by its FMI name.
-fn beam_option(field: &str) -> &'static str {
-    match field {
-        "L" => "--span",
-        "EI" => "bridge.ei",
-        "m" => "bridge.mass",
-        "zeta" => "--zeta",
-        "modes" => "bridge.modes",
-        "x_mon" => "bridge.monitor_x",
-        _ => "beam",
-    }
-}
-
-/// Largest values the study accepts: beyond them a run is a typo, not a study (a longer run
-/// is refused by the cost estimate, [`crate::plan::cost`], unless forced).
+/// Limits of the study's own keys (the models check their own parameters).
 pub mod bounds {
-    /// Truck speeds (mph).
+    /// Speeds (mph).
     pub const SPEED_MPH: (f64, f64) = (1.0, 200.0);
     /// Communication step (s).
     pub const STEP: (f64, f64) = (1e-5, 0.01);
     /// Road realizations per speed.
-    pub const REALIZATIONS: usize = 10_000;
-    /// Half-waves along the span.
-    pub const MODES_M: usize = 100;
-    /// Modes across the width per half-wave.
-    pub const MODES_N: usize = 20;
-    /// FE elements along the span and across the width.
-    pub const FE_ELEMENTS: (usize, usize) = (400, 200);
-    /// FE modes kept.
-    pub const FE_MODES: usize = 200;
+    pub const REALIZATIONS: u32 = 10_000;
     /// Roughness coefficient A (m³/cycle): beyond ISO class H.
     pub const ROUGHNESS: f64 = 0.1;
     /// Road sample spacing (m).
     pub const ROAD_SPACING: (f64, f64) = (1e-4, 1.0);
     /// Approach length (m).
     pub const APPROACH: f64 = 10_000.0;
-    /// Beam span (m).
-    pub const SPAN_MAX: f64 = 1000.0;
-    /// Beam modes kept (the unit reports the first ten frequencies; more modes are kept).
-    pub const BEAM_MODES: usize = 200;
     /// Tire damping per wheel (N·s/m): beyond it the tire is a dashpot, not a tire.
     pub const TIRE_DAMPING: (f64, f64) = (0.0, 1e6);
 }
 
+/// `Ok` if `value` is finite and in `[lo, hi]`, else the error naming `name`.
+pub(crate) fn within(
+    name: &str,
+    value: f64,
+    (lo, hi): (f64, f64),
+    unit: &str,
+) -> Result<(), StudyError> {
+    if value.is_finite() && (lo..=hi).contains(&value) {
+        Ok(())
+    } else {
+        Err(StudyError::invalid(
+            name,
+            value,
+            format!("must be in [{lo}, {hi}] {unit}")
+                .trim_end()
+                .to_owned(),
+        ))
+    }
+}
+
+/// `Ok` if `n` is in `1..=max`, else the error naming `name`.
+pub(crate) fn count(name: &str, n: usize, max: usize) -> Result<(), StudyError> {
+    if (1..=max).contains(&n) {
+        Ok(())
+    } else {
+        Err(StudyError::invalid(name, n, format!("must be 1 to {max}")))
+    }
+}
+
 impl StudyConfig {
-    /// Check every option before anything runs, naming it as on the command line.
+    /// Check every key before anything runs, naming it as the study file does.
     pub fn validate(&self) -> Result<(), StudyError> {
         use bounds::*;
-        let invalid = |name, value: String, reason: String| {
-            Err(StudyError::InvalidOption {
-                name,
-                value,
-                reason,
-            })
-        };
-        let within = |name, value: f64, (lo, hi): (f64, f64), unit: &str| {
-            if value.is_finite() && (lo..=hi).contains(&value) {
-                Ok(())
-            } else {
-                invalid(
-                    name,
-                    value.to_string(),
-                    format!("must be in [{lo}, {hi}] {unit}"),
-                )
-            }
-        };
         if self.speeds_mph.is_empty() {
-            return invalid(
-                "--speeds",
-                String::new(),
+            return Err(StudyError::invalid(
+                "speeds",
+                "[]",
                 "must list at least one speed".into(),
-            );
+            ));
         }
         for &v in &self.speeds_mph {
-            within("--speeds", v, SPEED_MPH, "mph")?;
-        }
-        if self.seeds.is_empty() || self.seeds.len() > REALIZATIONS {
-            return invalid(
-                "--realizations",
-                self.seeds.len().to_string(),
-                format!("must be 1 to {REALIZATIONS}"),
-            );
-        }
-        if self.seeds.iter().any(|&s| s > i32::MAX as u32) {
-            return invalid(
-                "--first-seed",
-                self.seeds[0].to_string(),
-                format!("the last seed must stay below {}", i32::MAX),
-            );
-        }
-        within("--step", self.step, STEP, "s")?;
-        within("--approach", self.approach, (0.0, APPROACH), "m")?;
-        within("--percentile", self.percentile, (0.0, 100.0), "")?;
-        within("crawl speed", self.crawl_mph, SPEED_MPH, "mph")?;
-        within("--road-spacing", self.road.spacing, ROAD_SPACING, "m")?;
-        if !(1..=8).contains(&self.road.iso_class) && self.road.iso_class != 0 {
-            return invalid(
-                "--iso-class",
-                self.road.iso_class.to_string(),
-                "must be 1 to 8 (ISO 8608 classes A to H)".into(),
-            );
-        }
-        let a = self.road.roughness;
-        if self.road.iso_class == 0 && !(a.is_finite() && a > 0.0 && a <= ROUGHNESS) {
-            return invalid(
-                "--roughness",
-                a.to_string(),
-                format!("must be in (0, {ROUGHNESS}] m³/cycle (5e-6 is a very good road)"),
-            );
-        }
-        if !matches!(self.road.method, 1 | 2) {
-            return invalid(
-                "--road-method",
-                self.road.method.to_string(),
-                "must be 1 (the dissertation's recursive filter) or 2 (spectral)".into(),
-            );
+            within("speeds", v, SPEED_MPH, "mph")?;
         }
         if self.couplings.is_empty() {
-            return invalid(
-                "--couplings",
-                String::new(),
+            return Err(StudyError::invalid(
+                "couplings",
+                "[]",
                 "must list at least one coupling".into(),
-            );
+            ));
         }
-        for (name, n, max) in [
-            ("--modes-m", self.deck.modes_m, MODES_M),
-            ("--modes-n", self.deck.modes_n, MODES_N),
-        ] {
-            if !(1..=max).contains(&n) {
-                return invalid(name, n.to_string(), format!("must be 1 to {max}"));
-            }
+        if !(1..=REALIZATIONS).contains(&self.road.realizations) {
+            return Err(StudyError::invalid(
+                "road.realizations",
+                self.road.realizations,
+                format!("must be 1 to {REALIZATIONS}"),
+            ));
         }
-        self.deck.validate().map_err(|e| match e {
-            plate::PlateError::InvalidParameter {
-                name,
-                value,
-                requirement,
-            } => StudyError::InvalidOption {
-                name: deck_option(name),
-                value: value.to_string(),
-                reason: format!("must be {requirement}"),
-            },
-            other => StudyError::Deck(other),
-        })?;
-        if self.bridge == Bridge::Beam {
-            within("--span", self.beam.l, (1.0, SPAN_MAX), "m")?;
-            if !(1..=BEAM_MODES).contains(&self.beam.modes) {
-                return invalid(
-                    "bridge.modes",
-                    self.beam.modes.to_string(),
-                    format!("must be 1 to {BEAM_MODES}"),
-                );
-            }
-            self.beam.validate().map_err(|e| {
-                let beam::BeamError::InvalidParameter {
-                    name,
-                    value,
-                    requirement,
-                } = e;
-                StudyError::InvalidOption {
-                    name: beam_option(name),
-                    value: value.to_string(),
-                    reason: format!("must be {requirement}"),
-                }
-            })?;
-        } else {
-            self.check_lateral_offset()?;
+        let last = u64::from(self.road.first_seed) + u64::from(self.road.realizations) - 1;
+        if last > i32::MAX as u64 {
+            return Err(StudyError::invalid(
+                "road.first_seed",
+                self.road.first_seed,
+                format!("the last seed must stay below {}", i32::MAX),
+            ));
         }
-        if self.bridge == Bridge::Fe {
-            for (name, n, max) in [
-                ("--fe-nx", self.fe.nx, FE_ELEMENTS.0),
-                ("--fe-ny", self.fe.ny, FE_ELEMENTS.1),
-                ("--fe-modes", self.fe.modes, FE_MODES),
-            ] {
-                if !(1..=max).contains(&n) {
-                    return invalid(name, n.to_string(), format!("must be 1 to {max}"));
-                }
-            }
-            let Ok(model) = self.fe.deck_model() else {
-                return invalid(
-                    "--fe-model",
-                    self.fe.model.to_string(),
-                    "must be 1 (orthotropic plate) or 2 (T-beam)".into(),
-                );
-            };
-            if let fe::DeckModel::TBeam(section) = model {
-                section.validate().map_err(|e| match e {
-                    fe::FeError::InvalidParameter {
-                        name,
-                        value,
-                        requirement,
-                    } => StudyError::InvalidOption {
-                        name: section_option(name),
-                        value: value.to_string(),
-                        reason: format!("must be {requirement}"),
-                    },
-                    other => StudyError::Fe(other),
-                })?;
-                // Girders and diaphragms lie on mesh lines halfway between their spacings.
-                let d = 2 * section.diaphragms;
-                if !self.fe.nx.is_multiple_of(d) {
-                    return invalid(
-                        "--fe-nx",
-                        self.fe.nx.to_string(),
-                        format!(
-                            "must be a multiple of {d} for the T-beam ({} diaphragms on mesh lines)",
-                            section.diaphragms
-                        ),
-                    );
-                }
-                let g = 2 * section.girders;
-                if !self.fe.ny.is_multiple_of(g) {
-                    return invalid(
-                        "--fe-ny",
-                        self.fe.ny.to_string(),
-                        format!(
-                            "must be a multiple of {g} for the T-beam ({} girders on mesh lines)",
-                            section.girders
-                        ),
-                    );
-                }
-            }
+        if orchestrator::master::algorithm(&self.algorithm).is_none() {
+            let names: Vec<&str> = orchestrator::master::ALGORITHMS
+                .iter()
+                .map(|a| a.name)
+                .collect();
+            return Err(StudyError::invalid(
+                "algorithm",
+                format!("{:?}", self.algorithm),
+                format!("not a coupling algorithm (one of {})", names.join(", ")),
+            ));
         }
-        within(
-            "--tire-damping",
-            self.tire_damping().unwrap_or(0.0),
-            TIRE_DAMPING,
-            "N·s/m",
-        )?;
-        match &self.vehicle {
-            Vehicle::Hs20 => self.truck.validate()?,
-            Vehicle::Unit { params, .. } => {
-                params.validate().map_err(|e| match e {
-                    vehicle::VehicleError::InvalidParameter {
-                        name,
-                        value,
-                        requirement,
-                    } => StudyError::InvalidVehicle {
-                        name,
-                        value: value.to_string(),
-                        reason: format!("must be {requirement}"),
-                    },
-                    other => StudyError::Vehicle(other),
-                })?;
-                // The static equilibrium exists (every tire in compression).
-                vehicle::Vehicle::new((**params).clone())?;
-            }
+        within("step", self.step, STEP, "s")?;
+        within("road.approach", self.road.approach, (0.0, APPROACH), "m")?;
+        within("percentile", self.percentile, (0.0, 100.0), "")?;
+        within("crawl_speed", self.crawl_mph, SPEED_MPH, "mph")?;
+        within("road.spacing", self.road.spacing, ROAD_SPACING, "m")?;
+        let a = self.road.roughness;
+        if self.road.iso_class.is_none() && !(a.is_finite() && a > 0.0 && a <= ROUGHNESS) {
+            return Err(StudyError::invalid(
+                "road.roughness",
+                a,
+                format!("must be in (0, {ROUGHNESS}] m³/cycle (5e-6 is a very good road)"),
+            ));
+        }
+        self.bridge.validate()?;
+        self.vehicle.validate()?;
+        self.check_lateral_offset()
+    }
+
+    /// Every wheel must stand on the deck: `|y0 + y_wheel| ≤ b/2` (a beam has no width).
+    fn check_lateral_offset(&self) -> Result<(), StudyError> {
+        let offset = self.lateral_offset;
+        if !offset.is_finite() {
+            return Err(StudyError::invalid(
+                "lateral_offset",
+                format!("{offset} m"),
+                "must be finite".into(),
+            ));
+        }
+        let Some(width) = self.bridge.width() else {
+            return Ok(());
+        };
+        let half = 0.5 * width;
+        let loads = self.vehicle.model()?.static_loads(offset)?;
+        if let Some((wheel, y)) = loads
+            .y
+            .iter()
+            .copied()
+            .enumerate()
+            .find(|(_, y)| y.is_nan() || y.abs() > half)
+        {
+            return Err(StudyError::invalid(
+                "lateral_offset",
+                format!("{offset} m"),
+                format!(
+                    "puts wheel {} at y = {y:.2} m, off the {width:.2} m wide deck (every wheel \
+                     must stay within ±{half:.2} m of the centre line)",
+                    wheel + 1
+                ),
+            ));
         }
         Ok(())
     }
 
-    /// Every wheel of the truck must stand on the deck: `|y0 + y_wheel| ≤ b/2`.
-    fn check_lateral_offset(&self) -> Result<(), StudyError> {
-        let offset = self.lateral_offset;
-        let half = 0.5 * self.deck.b;
-        let wheels = crate::static_reference::WheelLoads::of_vehicle(self, offset)
-            .map(|loads| loads.y)
-            .unwrap_or_default();
-        let outside = wheels
-            .iter()
-            .copied()
-            .enumerate()
-            .find(|(_, y)| y.is_nan() || y.abs() > half);
-        if !offset.is_finite() || outside.is_some() {
-            let (wheel, y) = outside.unwrap_or((0, offset));
-            return Err(StudyError::InvalidOption {
-                name: "--lateral-offset",
-                value: format!("{offset} m"),
-                reason: format!(
-                    "puts wheel {} at y = {y:.2} m, off the {:.2} m wide deck (every wheel must \
-                     stay within ±{half:.2} m of the centre line)",
-                    wheel + 1,
-                    self.deck.b
-                ),
-            });
-        }
-        Ok(())
+    /// The road seeds: one case per seed and speed.
+    pub fn seeds(&self) -> Vec<u32> {
+        (0..self.road.realizations)
+            .map(|k| self.road.first_seed.saturating_add(k))
+            .collect()
     }
 
     /// Speed of a case in m/s.
@@ -656,144 +456,21 @@ impl StudyConfig {
         mph * MPH
     }
 
-    /// The vehicle's wheels: 6 for the HS20 truck, two per axle of a `vehicle` unit.
-    pub fn wheels(&self) -> usize {
-        match &self.vehicle {
-            Vehicle::Hs20 => HS20_WHEELS,
-            Vehicle::Unit { params, .. } => 2 * params.axles,
-        }
-    }
-
-    /// The vehicle's axles (two wheels each).
-    pub fn axles(&self) -> usize {
-        self.wheels() / 2
-    }
-
-    /// The name of axle `axle` (from 0) in the report's columns: the HS20-44's steer, tractor
-    /// and trailer axles, otherwise `axle<k>`.
-    pub fn axle_name(&self, axle: usize) -> String {
-        const HS20: [&str; 3] = ["steer", "tractor", "trailer"];
-        match (&self.vehicle, HS20.get(axle)) {
-            (Vehicle::Hs20, Some(name)) => (*name).to_owned(),
-            _ => format!("axle{}", axle + 1),
-        }
-    }
-
-    /// Distance from the first to the last axle (m).
-    pub fn vehicle_length(&self) -> f64 {
-        match &self.vehicle {
-            Vehicle::Hs20 => self.truck.l[0] + self.truck.l[1],
-            Vehicle::Unit { params, .. } => {
-                let x = &params.axle_x[..params.axles.clamp(1, vehicle::AXLES)];
-                let max = x.iter().copied().fold(f64::NEG_INFINITY, f64::max);
-                let min = x.iter().copied().fold(f64::INFINITY, f64::min);
-                max - min
-            }
-        }
-    }
-
-    /// Model identifier of the vehicle's unit.
-    pub fn vehicle_fmu(&self) -> &'static str {
-        match self.vehicle {
-            Vehicle::Hs20 => "truck_hs20",
-            Vehicle::Unit { .. } => "vehicle",
-        }
-    }
-
-    /// The vehicle in words (report titles).
-    pub fn vehicle_text(&self) -> String {
-        match &self.vehicle {
-            Vehicle::Hs20 => "HS20-44 truck".to_owned(),
-            Vehicle::Unit { name, params } => format!(
-                "{name} vehicle ({} axle{}, {:.1} kN)",
-                params.axles,
-                if params.axles == 1 { "" } else { "s" },
-                params.weight() / 1e3
-            ),
-        }
-    }
-
     /// Span of the bridge (m).
     pub fn span(&self) -> f64 {
-        match self.bridge {
-            Bridge::Plate | Bridge::Fe => self.deck.a,
-            Bridge::Beam => self.beam.l,
-        }
+        self.bridge.span()
     }
 
-    /// Monitor point `(x, y)` (m) of the bridge (the beam's on its axis).
-    pub fn monitor(&self) -> (f64, f64) {
-        match self.bridge {
-            Bridge::Plate | Bridge::Fe => (self.deck.x_mon, self.deck.y_mon),
-            Bridge::Beam => (self.beam.x_mon, 0.0),
-        }
+    /// Distance from the vehicle's first to its last axle (m; 0 for a vehicle that does not
+    /// build, which [`Self::validate`] refuses).
+    pub fn vehicle_length(&self) -> f64 {
+        self.vehicle.model().map_or(0.0, |m| m.length())
     }
 
-    /// The tire damping (N·s/m per wheel) when every wheel has the same, else `None`.
-    pub fn tire_damping(&self) -> Option<f64> {
-        let c: &[f64] = match &self.vehicle {
-            Vehicle::Hs20 => &self.truck.c_tire,
-            Vehicle::Unit { params, .. } => &params.c_tire[..params.axles.clamp(1, vehicle::AXLES)],
-        };
-        c.iter().all(|&v| v == c[0]).then_some(c[0])
-    }
-
-    /// Whether any tire is damped.
-    pub fn tires_damped(&self) -> bool {
-        match &self.vehicle {
-            Vehicle::Hs20 => self.truck.c_tire.iter().any(|&c| c != 0.0),
-            Vehicle::Unit { params, .. } => params.c_tire[..params.axles.min(vehicle::AXLES)]
-                .iter()
-                .any(|&c| c != 0.0),
-        }
-    }
-
-    /// The configuration the tire-damping side study compares with, and its damping in words:
-    /// undamped tires when this one damps them; otherwise [`TIRE_DAMPING_RATIO`] of critical
-    /// on each tire (`c = 2ζ√(k_t·m_a/2)`, the tire spring on its half of the axle mass).
-    pub fn tire_damping_counterpart(&self) -> (StudyConfig, String) {
-        let mut other = self.clone();
-        if self.tires_damped() {
-            other.set_tire_damping(0.0);
-            return (other, "undamped tires (0 N·s/m)".to_owned());
-        }
-        let critical = |k: f64, m_axle: f64| 2.0 * TIRE_DAMPING_RATIO * (k * 0.5 * m_axle).sqrt();
-        let values: Vec<f64> = match &mut other.vehicle {
-            Vehicle::Hs20 => {
-                let t = &mut other.truck;
-                for w in 0..HS20_WHEELS {
-                    t.c_tire[w] = critical(t.k_tire[w], t.m_a[w / 2]);
-                }
-                t.c_tire.to_vec()
-            }
-            Vehicle::Unit { params, .. } => {
-                for k in 0..params.axles.min(vehicle::AXLES) {
-                    params.c_tire[k] = critical(params.k_tire[k], params.m_axle[k]);
-                }
-                params.c_tire[..params.axles.min(vehicle::AXLES)].to_vec()
-            }
-        };
-        let (lo, hi) = values.iter().fold((f64::INFINITY, 0.0f64), |(lo, hi), &c| {
-            (lo.min(c), hi.max(c))
-        });
-        (
-            other,
-            format!(
-                "{:.0} % of critical on each tire ({:.2} to {:.2} kN·s/m per wheel)",
-                100.0 * TIRE_DAMPING_RATIO,
-                lo / 1e3,
-                hi / 1e3
-            ),
-        )
-    }
-
-    /// Set the tire damping of every wheel (N·s/m): the HS20's `C_ty[1..6]` or the
-    /// `vehicle` unit's `c_tire[1..axles]`.
-    pub fn set_tire_damping(&mut self, c: f64) {
-        match &mut self.vehicle {
-            Vehicle::Hs20 => self.truck.c_tire = [c; HS20_WHEELS],
-            Vehicle::Unit { params, .. } => params.c_tire = [c; vehicle::AXLES],
-        }
+    /// Sort and deduplicate the couplings (the report's order).
+    pub fn normalize(&mut self) {
+        self.couplings.sort();
+        self.couplings.dedup();
     }
 }
 
@@ -808,7 +485,8 @@ mod tests {
         assert_eq!(config.speeds_mph.len(), 11);
         assert_eq!(config.speeds_mph[0], 40.0);
         assert_eq!(config.speeds_mph[10], 90.0);
-        assert!((config.deck.a - 34.29).abs() < 0.01, "112.5 ft span");
+        assert!((config.span() - 34.29).abs() < 0.01, "112.5 ft span");
+        assert_eq!(config.seeds(), [1, 2, 3, 4, 5]);
     }
 
     #[test]
@@ -819,7 +497,7 @@ mod tests {
         };
         assert_eq!(
             config.validate().unwrap_err().to_string(),
-            "--step = 0: must be in [0.00001, 0.01] s"
+            "step = 0: must be in [0.00001, 0.01] s"
         );
         assert!(
             "sideways"

@@ -35,14 +35,23 @@ impl DeckMass {
     /// # Errors
     /// A deck the plate model refuses.
     pub fn of(config: &StudyConfig) -> Result<Self, StudyError> {
-        let section = match config.fe.params(&config.deck).map(|p| p.model) {
-            Ok(DeckModel::TBeam(section)) => section,
+        let section = match &config.bridge {
+            crate::Bridge::Fe(f) => match f.params().model {
+                DeckModel::TBeam(section) => section,
+                DeckModel::OrthotropicPlate => TBeamSection::default(),
+            },
             _ => TBeamSection::default(),
         };
-        let d = &config.deck;
+        let d = &config.bridge.plate().ok_or_else(|| {
+            StudyError::invalid(
+                "bridge.kind",
+                "\"beam\"",
+                "a beam has no deck mass per area".into(),
+            )
+        })?;
         let section_per_area = section.equivalent_plate(d.a, d.b, d.h, d.rho).mass_per_area;
         let f1 = |deck: PlateParams| -> Result<f64, StudyError> {
-            let plate = Plate::new(deck).map_err(StudyError::from)?;
+            let plate = Plate::new(deck).map_err(|e| StudyError::model("deck", e))?;
             Ok(plate
                 .frequencies_hz()
                 .into_iter()
@@ -62,6 +71,6 @@ impl DeckMass {
     /// The density (kg/m³) that gives the plate the section's mass with its thickness: the
     /// `--rho` to run the plate with it.
     pub fn section_rho(&self, config: &StudyConfig) -> f64 {
-        self.section_per_area / config.deck.h
+        self.section_per_area / config.bridge.plate().map_or(f64::NAN, |d| d.h)
     }
 }

@@ -3,20 +3,25 @@
 //!
 //! The co-simulation master (the `orchestrator` crate) knows nothing about trucks or
 //! bridges; this crate sits on top of it and holds that knowledge for the dissertation's
-//! chapter VII study: the configuration with its embedded defaults ([`StudyConfig`]), the
-//! cases and their wiring as plain data ([`plan`]), the [`runner`] that turns them into SSP
-//! systems and runs them on the master with the study's [`recorder`], the true static reference
-//! deflection ([`static_reference`]), the AASHTO impact factors ([`aashto`]), the
-//! dissertation's published numbers ([`dissertation`]), and the statistics over road
-//! realizations ([`stats`]).
+//! chapter VII study: the configuration, which is the study file's schema ([`config`], read
+//! by [`file`]), the bridges and vehicles as data behind one registry each ([`bridges`],
+//! [`vehicles`]), the cases and their wiring as plain data ([`plan`]), the [`runner`] that
+//! turns them into SSP systems and runs them on the master with the study's [`recorder`],
+//! the true static reference deflection on any modal deck ([`static_reference`]), the AASHTO
+//! impact factors ([`aashto`]), the dissertation's published numbers ([`dissertation`]), the
+//! statistics over road realizations ([`stats`]), the report, and [`api`], the entry points
+//! `cosim study` (and a later Python API) call.
 #![forbid(unsafe_code)]
 
 pub mod aashto;
 pub mod analysis;
+pub mod api;
+pub mod bridges;
 pub mod chart;
 pub mod config;
 pub mod deck_mass;
 pub mod dissertation;
+pub mod file;
 pub mod plan;
 pub mod record;
 pub mod recorder;
@@ -26,12 +31,14 @@ pub mod results;
 pub mod runner;
 pub mod static_reference;
 pub mod stats;
-pub mod study_file;
 pub mod units;
+pub mod vehicles;
 
 pub use beam;
-pub use config::{Bridge, Coupling, FeSpec, RoadSpec, StudyConfig, StudyError, Vehicle};
+pub use bridges::{Bridge, BridgeKind};
+pub use config::{Coupling, StudyConfig, StudyError};
 pub use fe;
 pub use plate;
 pub use truck_model;
 pub use vehicle;
+pub use vehicles::Vehicle;

@@ -7,18 +7,13 @@
 //! `road.z[i]` → `truck.z_road[i]`; `truck.F_tire[i]` → `bridge.F[i]`; and, two-way only,
 //! `bridge.w[i]` → `truck.w_bridge[i]`. Constant moving loads (the dissertation's tables 14, 15
 //! and its peak-load method) come from the `moving_loads` unit, wired to the bridge the same
-//! way. The bridge is `bridge_plate`, `bridge_fe` or `bridge_beam` ([`StudyConfig::bridge`]):
-//! the three share their inputs and outputs (`F`, `x`, `y` → `w`, `w_mon`), so only the FMU and
-//! its parameters differ. The vehicle is `truck_hs20` or the `vehicle` unit
-//! ([`StudyConfig::vehicle`], instance `truck` either way): the wiring has one row per wheel
-//! of the vehicle ([`StudyConfig::wheels`]).
-
-use crate::config::{Bridge, FeSpec, Vehicle};
-use plate::ParamKind;
-use truck_model::{PARAMS, TruckParams};
+//! way. The bridge's unit and parameters come from [`crate::Bridge`], the vehicle's from its
+//! [`VehicleModel`] (instance `truck` whatever the vehicle): the wiring has one row per wheel
+//! the vehicle has.
 
 use crate::static_reference::WheelLoads;
-use crate::{Coupling, StudyConfig};
+use crate::vehicles::VehicleModel;
+use crate::{Coupling, StudyConfig, StudyError};
 
 /// A parameter value of an FMI variable.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -76,120 +71,27 @@ pub struct CasePlan {
 
 /// Position of the first axle at t = 0: the approach ahead of the deck (m, deck from 0 to a).
 fn start_position(config: &StudyConfig) -> f64 {
-    -config.approach
+    -config.road.approach
 }
 
 /// Stop time when the last wheel has left the deck by 1 m, rounded up to whole steps.
 fn stop_time(config: &StudyConfig, length: f64, speed: f64) -> f64 {
-    let distance = config.approach + config.span() + length + 1.0;
+    let distance = config.road.approach + config.span() + length + 1.0;
     let steps = (distance / speed / config.step).ceil();
     steps * config.step
 }
 
-/// Case-name prefix: none on the plate, `fe_` on the FE deck, so both sets share a folder.
-fn prefix(config: &StudyConfig) -> &'static str {
-    match config.bridge {
-        Bridge::Plate => "",
-        Bridge::Fe => "fe_",
-        Bridge::Beam => "beam_",
-    }
-}
-
-/// The vehicle's wheel numbers, 1 to [`StudyConfig::wheels`].
-fn wheels(config: &StudyConfig) -> std::ops::RangeInclusive<usize> {
-    1..=config.wheels()
-}
-
 fn bridge(config: &StudyConfig) -> Component {
-    if config.bridge == Bridge::Beam {
-        let b = &config.beam;
-        let real = |name: &str, v: f64| (name.to_owned(), Value::Real(v));
-        return Component {
-            name: "bridge",
-            fmu: config.bridge.fmu(),
-            parameters: vec![
-                real("L", b.l),
-                real("EI", b.ei),
-                real("m", b.m),
-                real("zeta", b.zeta),
-                ("modes".to_owned(), Value::Integer(b.modes as i32)),
-                real("x_mon", b.x_mon),
-            ],
-        };
-    }
-    // Every deck parameter under its name in the deck table; the switch only when it is set.
-    let mut parameters: Vec<(String, Value)> = plate::PARAMS
-        .iter()
-        .filter_map(|p| {
-            let v = (p.get)(&config.deck);
-            let value = match p.kind {
-                ParamKind::Real => Value::Real(v),
-                ParamKind::Integer => Value::Integer(v as i32),
-                ParamKind::Boolean if v != 0.0 => Value::Boolean(true),
-                ParamKind::Boolean => return None,
-            };
-            Some((p.name.to_owned(), value))
-        })
-        .collect();
-    if config.bridge == Bridge::Fe {
-        let FeSpec {
-            model,
-            nx,
-            ny,
-            modes,
-            section,
-        } = config.fe;
-        let integer = |name: &str, v: usize| (name.to_owned(), Value::Integer(v as i32));
-        parameters.push(("model".into(), Value::Integer(model)));
-        parameters.extend([
-            integer("nx", nx),
-            integer("ny", ny),
-            integer("modes", modes),
-        ]);
-        // The T-beam layout only when it is not the unit's default (the chapter VII section).
-        if model == 2 && section != fe::TBeamSection::default() {
-            let real = |name: &str, v: f64| (name.to_owned(), Value::Real(v));
-            parameters.extend([
-                integer("girders", section.girders),
-                real("girder_width", section.girder_web_width),
-                real("girder_height", section.girder_web_height),
-                integer("diaphragms", section.diaphragms),
-                real("diaphragm_width", section.diaphragm_web_width),
-                real("diaphragm_height", section.diaphragm_web_height),
-                real("E", section.e),
-                real("nu", section.nu),
-            ]);
-        }
-    }
     Component {
         name: "bridge",
         fmu: config.bridge.fmu(),
-        parameters,
+        parameters: config.bridge.parameters(),
     }
 }
 
-/// The vehicle of `config` at the run's speed and position: the HS20 truck's parameters
-/// that differ from appendix A, or every parameter of the `vehicle` unit.
-fn truck(config: &StudyConfig, speed: f64, x0: f64, y0: f64) -> Component {
-    let (fmu, mut parameters) = match &config.vehicle {
-        Vehicle::Hs20 => ("truck_hs20", hs20_parameters(&config.truck)),
-        Vehicle::Unit { params, .. } => (
-            "vehicle",
-            params
-                .fmi_values()
-                .into_iter()
-                .filter(|(name, _)| !matches!(name.as_str(), "speed" | "x0" | "y0"))
-                .map(|(name, v)| {
-                    let value = if name == "axles" {
-                        Value::Integer(v as i32)
-                    } else {
-                        Value::Real(v)
-                    };
-                    (name, value)
-                })
-                .collect(),
-        ),
-    };
+/// The vehicle at the run's speed and position.
+fn truck(vehicle: &VehicleModel, speed: f64, x0: f64, y0: f64) -> Component {
+    let mut parameters = vehicle.parameters.clone();
     parameters.extend([
         ("speed".to_owned(), Value::Real(speed)),
         ("x0".to_owned(), Value::Real(x0)),
@@ -197,37 +99,9 @@ fn truck(config: &StudyConfig, speed: f64, x0: f64, y0: f64) -> Component {
     ]);
     Component {
         name: "truck",
-        fmu,
+        fmu: vehicle.fmu,
         parameters,
     }
-}
-
-/// The HS20 truck's parameters that differ from appendix A (and its integer options when
-/// not the default), without the run's speed and position.
-fn hs20_parameters(params: &TruckParams) -> Vec<(String, Value)> {
-    let defaults = TruckParams::default();
-    let mut parameters: Vec<(String, Value)> = PARAMS
-        .iter()
-        .filter(|p| !matches!(p.name, "speed" | "x0" | "y0"))
-        .filter(|p| (p.get)(params) != (p.get)(&defaults))
-        .map(|p| (p.name.to_owned(), Value::Real((p.get)(params))))
-        .collect();
-    if params.coupling != defaults.coupling {
-        let code = match params.coupling {
-            truck_model::params::Coupling::Pivot => 1,
-            truck_model::params::Coupling::LeverRatio => 2,
-            truck_model::params::Coupling::LeverRatioAsPrinted => 3,
-        };
-        parameters.push(("coupling".to_owned(), Value::Integer(code)));
-    }
-    if params.friction_law != defaults.friction_law {
-        let code = match params.friction_law {
-            truck_model::params::FrictionLaw::ElastoPlastic => 1,
-            truck_model::params::FrictionLaw::Coulomb => 2,
-        };
-        parameters.push(("friction_law".to_owned(), Value::Integer(code)));
-    }
-    parameters
 }
 
 fn link(from: &'static str, out: &str, to: &'static str, input: &str) -> Connection {
@@ -237,9 +111,9 @@ fn link(from: &'static str, out: &str, to: &'static str, input: &str) -> Connect
     }
 }
 
-/// Wire a load source (`truck` or `loads`) to the bridge: positions and forces.
-fn loads_to_bridge(config: &StudyConfig, source: &'static str, force: &str) -> Vec<Connection> {
-    wheels(config)
+/// Wire `wheels` loads of a source (`truck` or `loads`) to the bridge: positions and forces.
+fn loads_to_bridge(wheels: usize, source: &'static str, force: &str) -> Vec<Connection> {
+    (1..=wheels)
         .flat_map(|i| {
             [
                 link(source, &format!("x[{i}]"), "bridge", &format!("x[{i}]")),
@@ -255,18 +129,29 @@ fn loads_to_bridge(config: &StudyConfig, source: &'static str, force: &str) -> V
         .collect()
 }
 
-/// A truck on the rough road and the deck, coupled one-way or two-way.
-///
-/// # Panics
-/// For [`Coupling::PeakLoad`], which is a constant-load case: see [`peak_load_case`].
-pub fn truck_case(config: &StudyConfig, coupling: Coupling, speed_mph: f64, seed: u32) -> CasePlan {
-    assert!(
-        coupling != Coupling::PeakLoad,
-        "peak-load cases are built by peak_load_case"
+/// A vehicle on the rough road and the deck, coupled one-way or two-way (a peak-load case
+/// is a constant-load case: [`peak_load_case`]).
+pub fn truck_case(
+    config: &StudyConfig,
+    coupling: Coupling,
+    speed_mph: f64,
+    seed: u32,
+) -> Result<CasePlan, StudyError> {
+    let name = format!(
+        "{}{coupling}_{speed_mph}mph_seed{seed}",
+        config.bridge.kind().prefix()
     );
+    if coupling == Coupling::PeakLoad {
+        return Err(StudyError::Inconsistent {
+            case: name,
+            reason: "a peak-load case is built from its one-way case's peaks".into(),
+        });
+    }
+    let vehicle = config.vehicle.model()?;
+    let wheels = vehicle.wheels();
     let speed = StudyConfig::speed(speed_mph);
     let x0 = start_position(config);
-    let length = config.vehicle_length();
+    let length = vehicle.length();
     let stop = stop_time(config, length, speed);
     // The road covers the last wheel at t = 0 to the first wheel at the stop time.
     let x_start = x0 - length - 1.0;
@@ -277,8 +162,8 @@ pub fn truck_case(config: &StudyConfig, coupling: Coupling, speed_mph: f64, seed
         fmu: "road",
         parameters: vec![
             ("A".into(), Value::Real(config.road.roughness)),
-            ("iso_class".into(), Value::Integer(config.road.iso_class)),
-            ("method".into(), Value::Integer(config.road.method)),
+            ("iso_class".into(), Value::Integer(config.road.iso_code())),
+            ("method".into(), Value::Integer(config.road.method_code())),
             ("length".into(), Value::Real(x_end - x_start)),
             ("samples".into(), Value::Integer(samples)),
             ("x_start".into(), Value::Real(x_start)),
@@ -287,7 +172,7 @@ pub fn truck_case(config: &StudyConfig, coupling: Coupling, speed_mph: f64, seed
             ("detrend".into(), Value::Boolean(config.road.detrend)),
         ],
     };
-    let mut connections: Vec<Connection> = wheels(config)
+    let mut connections: Vec<Connection> = (1..=wheels)
         .flat_map(|i| {
             [
                 link("truck", &format!("x[{i}]"), "road", &format!("x[{i}]")),
@@ -295,9 +180,9 @@ pub fn truck_case(config: &StudyConfig, coupling: Coupling, speed_mph: f64, seed
             ]
         })
         .collect();
-    connections.extend(loads_to_bridge(config, "truck", "F_tire"));
+    connections.extend(loads_to_bridge(wheels, "truck", "F_tire"));
     if coupling == Coupling::TwoWay {
-        connections.extend(wheels(config).map(|i| {
+        connections.extend((1..=wheels).map(|i| {
             link(
                 "bridge",
                 &format!("w[{i}]"),
@@ -307,24 +192,24 @@ pub fn truck_case(config: &StudyConfig, coupling: Coupling, speed_mph: f64, seed
         }));
     }
     let mut record = vec!["bridge.w_mon".to_owned()];
-    record.extend(wheels(config).map(|i| format!("truck.F_tire[{i}]")));
-    record.extend(wheels(config).map(|i| format!("truck.F_susp[{i}]")));
-    record.extend(wheels(config).map(|i| format!("truck.x[{i}]")));
-    CasePlan {
-        name: format!("{}{coupling}_{speed_mph}mph_seed{seed}", prefix(config)),
+    record.extend((1..=wheels).map(|i| format!("truck.F_tire[{i}]")));
+    record.extend((1..=wheels).map(|i| format!("truck.F_susp[{i}]")));
+    record.extend((1..=wheels).map(|i| format!("truck.x[{i}]")));
+    Ok(CasePlan {
+        name,
         coupling: Some(coupling),
         speed_mph,
         seed: Some(seed),
         components: vec![
             road,
-            truck(config, speed, x0, config.lateral_offset),
+            truck(&vehicle, speed, x0, config.lateral_offset),
             bridge(config),
         ],
         connections,
         stop_time: stop,
         step: config.step,
         record,
-    }
+    })
 }
 
 /// Constant loads moving across the deck at `speed_mph` (the `moving_loads` unit).
@@ -352,41 +237,45 @@ pub fn moving_load_case(
     };
     let stop = stop_time(config, loads.length(), speed);
     CasePlan {
-        name: format!("{}{name}", prefix(config)),
+        name: format!("{}{name}", config.bridge.kind().prefix()),
         coupling: None,
         speed_mph,
         seed: None,
         components: vec![source, bridge(config)],
-        connections: loads_to_bridge(config, "loads", "F"),
+        connections: loads_to_bridge(loads.forces.len(), "loads", "F"),
         stop_time: stop,
         step: config.step,
         record: vec!["bridge.w_mon".to_owned()],
     }
 }
 
-/// The dissertation's chapter VII method: the truck's wheels as constant loads, each equal to
-/// its axle's peak tire force of the one-way run (`peak_tire[axle]`, N per wheel).
+/// The dissertation's chapter VII method: the vehicle's wheels as constant loads, each equal
+/// to its axle's peak tire force of the one-way run (`peak_tire[axle]`, N per wheel).
 pub fn peak_load_case(
     config: &StudyConfig,
     speed_mph: f64,
     seed: u32,
     peak_tire: &[f64],
-) -> Result<CasePlan, crate::StudyError> {
-    let mut loads = WheelLoads::of_vehicle(config, config.lateral_offset)?;
-    assert_eq!(
-        2 * peak_tire.len(),
-        loads.forces.len(),
-        "one peak per axle of two wheels"
-    );
+) -> Result<CasePlan, StudyError> {
+    let mut loads = config
+        .vehicle
+        .model()?
+        .static_loads(config.lateral_offset)?;
+    let name = format!("peak-load_{speed_mph}mph_seed{seed}");
+    if 2 * peak_tire.len() != loads.forces.len() {
+        return Err(StudyError::Inconsistent {
+            case: name,
+            reason: format!(
+                "{} axle peaks for a vehicle of {} wheels (one peak per axle of two)",
+                peak_tire.len(),
+                loads.forces.len()
+            ),
+        });
+    }
     for (i, force) in loads.forces.iter_mut().enumerate() {
         *force = peak_tire[i / 2];
     }
-    let mut plan = moving_load_case(
-        config,
-        format!("peak-load_{speed_mph}mph_seed{seed}"),
-        &loads,
-        speed_mph,
-    );
+    let mut plan = moving_load_case(config, name, &loads, speed_mph);
     plan.coupling = Some(Coupling::PeakLoad);
     plan.seed = Some(seed);
     Ok(plan)
@@ -409,12 +298,10 @@ pub struct Cost {
 
 /// Seconds of one communication step of a case (see [`Cost`]).
 const SECONDS_PER_STEP: f64 = 15e-6;
-/// Seconds to build the default 20 × 8 FE deck (see [`Cost`]).
-const SECONDS_PER_FE_DECK: f64 = 0.1;
-
-/// The cost of `config` (side studies included if `side_studies`) on `jobs` threads.
-pub fn cost(config: &StudyConfig, side_studies: bool, jobs: usize) -> Cost {
-    let length = config.vehicle_length();
+/// The cost of `config` on `jobs` threads.
+pub fn cost(config: &StudyConfig, jobs: usize) -> Result<Cost, StudyError> {
+    let side_studies = config.side_studies;
+    let length = config.vehicle.model()?.length();
     let steps_at = |mph: f64| stop_time(config, length, StudyConfig::speed(mph)) / config.step;
     let truck = [Coupling::TwoWay, Coupling::OneWay]
         .into_iter()
@@ -424,7 +311,7 @@ pub fn cost(config: &StudyConfig, side_studies: bool, jobs: usize) -> Cost {
         })
         .count()
         + usize::from(config.couplings.contains(&Coupling::PeakLoad));
-    let per_speed = truck * config.seeds.len() + if side_studies { 3 } else { 0 };
+    let per_speed = truck * config.road.realizations as usize + if side_studies { 3 } else { 0 };
     // The tire-damping side study: each truck coupling at up to three (resonant) speeds,
     // counted at the slowest speed (the longest runs).
     let damped = if side_studies {
@@ -450,41 +337,37 @@ pub fn cost(config: &StudyConfig, side_studies: bool, jobs: usize) -> Cost {
             .iter()
             .map(|&v| per_speed as f64 * steps_at(v))
             .sum::<f64>();
-    let build = match config.bridge {
-        Bridge::Plate | Bridge::Beam => 0.0,
-        Bridge::Fe => {
-            SECONDS_PER_FE_DECK * ((config.fe.nx * config.fe.ny) as f64 / 160.0).powf(1.5)
-        }
-    };
-    let seconds = steps * SECONDS_PER_STEP + cases as f64 * build;
-    Cost {
+    let seconds = steps * SECONDS_PER_STEP + cases as f64 * config.bridge.build_seconds();
+    Ok(Cost {
         cases,
         steps,
         wall_seconds: seconds / jobs.max(1) as f64,
-    }
+    })
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::BridgeKind;
 
     #[test]
     fn two_way_case_wires_the_standard_system() {
         let config = StudyConfig::default();
-        let plan = truck_case(&config, Coupling::TwoWay, 65.0, 3);
+        let plan = truck_case(&config, Coupling::TwoWay, 65.0, 3).unwrap();
         assert_eq!(plan.name, "two-way_65mph_seed3");
         let names: Vec<_> = plan.components.iter().map(|c| c.fmu).collect();
         assert_eq!(names, ["road", "truck_hs20", "bridge_plate"]);
         // 6 wheels × (x→road, z→truck, x, y, F → bridge, w → truck).
         assert_eq!(plan.connections.len(), 36);
-        let one_way = truck_case(&config, Coupling::OneWay, 65.0, 3);
+        let one_way = truck_case(&config, Coupling::OneWay, 65.0, 3).unwrap();
         assert_eq!(one_way.connections.len(), 30, "no deck feedback one-way");
         // The stop time is whole steps and the truck has left the deck by then.
         let steps = plan.stop_time / plan.step;
         assert!((steps - steps.round()).abs() < 1e-9);
         let speed = StudyConfig::speed(65.0);
-        let length = config.vehicle_length();
-        assert!(-config.approach + speed * plan.stop_time - length > config.deck.a);
+        let length = config.vehicle.model().unwrap().length();
+        let approach = config.road.approach;
+        assert!(-approach + speed * plan.stop_time - length > config.span());
         // The road covers every wheel at every time.
         let road = &plan.components[0];
         let get = |n: &str| road.parameters.iter().find(|p| p.0 == n).map(|p| p.1);
@@ -492,19 +375,21 @@ mod tests {
         else {
             panic!("road parameters")
         };
-        assert!(x_start < -config.approach - length);
-        assert!(x_start + len > -config.approach + speed * plan.stop_time);
+        assert!(x_start < -approach - length);
+        assert!(x_start + len > -approach + speed * plan.stop_time);
         // Appendix A truck: only the run's own parameters are passed.
         assert_eq!(plan.components[1].parameters.len(), 3);
+        // A peak-load case is no truck case: an error, not a panic.
+        assert!(truck_case(&config, Coupling::PeakLoad, 65.0, 3).is_err());
     }
 
     #[test]
     fn fe_cases_run_bridge_fe_with_its_mesh() {
         let config = StudyConfig {
-            bridge: Bridge::Fe,
+            bridge: StudyConfig::default().bridge.as_kind(BridgeKind::Fe),
             ..StudyConfig::default()
         };
-        let plan = truck_case(&config, Coupling::TwoWay, 65.0, 3);
+        let plan = truck_case(&config, Coupling::TwoWay, 65.0, 3).unwrap();
         assert_eq!(plan.name, "fe_two-way_65mph_seed3");
         let bridge = &plan.components[2];
         assert_eq!(bridge.fmu, "bridge_fe");
@@ -518,20 +403,19 @@ mod tests {
             None,
             "the default section: the unit's start values"
         );
+        let crate::Bridge::Fe(fe) = &config.bridge else {
+            panic!("an FE deck")
+        };
         let five = StudyConfig {
-            bridge: Bridge::Fe,
-            fe: FeSpec {
+            bridge: crate::Bridge::Fe(crate::bridges::FeDeck {
                 ny: 10,
-                section: fe::TBeamSection {
-                    girders: 5,
-                    ..fe::TBeamSection::default()
-                },
-                ..FeSpec::default()
-            },
+                girders: 5,
+                ..fe.clone()
+            }),
             ..StudyConfig::default()
         };
         five.validate().unwrap();
-        let own = truck_case(&five, Coupling::TwoWay, 65.0, 3);
+        let own = truck_case(&five, Coupling::TwoWay, 65.0, 3).unwrap();
         let get5 = |n: &str| {
             own.components[2]
                 .parameters
@@ -542,13 +426,17 @@ mod tests {
         assert_eq!(get5("girders"), Some(Value::Integer(5)));
         assert_eq!(get5("ny"), Some(Value::Integer(10)));
         let misaligned = StudyConfig {
-            fe: FeSpec { ny: 8, ..five.fe },
-            ..five.clone()
+            bridge: crate::Bridge::Fe(crate::bridges::FeDeck {
+                ny: 8,
+                girders: 5,
+                ..fe.clone()
+            }),
+            ..StudyConfig::default()
         };
         let e = misaligned.validate().unwrap_err().to_string();
-        assert!(e.contains("--fe-ny = 8: must be a multiple of 10"), "{e}");
+        assert!(e.contains("bridge.ny = 8: must be a multiple of 10"), "{e}");
         // The deck data are the plate's, name for name.
-        let plate = truck_case(&StudyConfig::default(), Coupling::TwoWay, 65.0, 3);
+        let plate = truck_case(&StudyConfig::default(), Coupling::TwoWay, 65.0, 3).unwrap();
         assert_eq!(
             plate.components[2].parameters[..],
             bridge.parameters[..plate.components[2].parameters.len()]
@@ -559,22 +447,19 @@ mod tests {
     #[test]
     fn cost_counts_the_default_cases_and_grows_with_the_step_count() {
         let config = StudyConfig::default();
-        let c = cost(&config, true, 1);
+        let c = cost(&config, 1).unwrap();
         // 11 speeds × (3 couplings × 5 seeds + 2 side studies + the D1 run) + the crawl +
         // the tire-damping runs (two-way and one-way at three speeds).
         assert_eq!(c.cases, 11 * 18 + 1 + 6);
         // About 3.5 s at 1 ms per truck crossing: 2e5 to 1e6 steps in all.
         assert!((2e5..1e6).contains(&c.steps), "{c:?}");
-        let fine = cost(
-            &StudyConfig {
-                step: 1e-4,
-                ..config.clone()
-            },
-            true,
-            1,
-        );
+        let fine = StudyConfig {
+            step: 1e-4,
+            ..config.clone()
+        };
+        let fine = cost(&fine, 1).unwrap();
         assert!((fine.steps / c.steps - 10.0).abs() < 0.1, "{fine:?}");
-        assert!((cost(&config, true, 2).wall_seconds - 0.5 * c.wall_seconds).abs() < 1e-12);
+        assert!((cost(&config, 2).unwrap().wall_seconds - 0.5 * c.wall_seconds).abs() < 1e-12);
     }
 
     #[test]
@@ -594,5 +479,13 @@ mod tests {
         assert_eq!(force(4), Value::Real(2.0));
         assert_eq!(force(6), Value::Real(3.0));
         assert_eq!(plan.coupling, Some(Coupling::PeakLoad));
+        // A peak per axle of another vehicle is an error naming the case, not a panic.
+        let e = peak_load_case(&config, 40.0, 1, &[1.0; 5])
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains("peak-load_40mph_seed1") && e.contains("5 axle peaks"),
+            "{e}"
+        );
     }
 }

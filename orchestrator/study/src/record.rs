@@ -344,7 +344,7 @@ mod tests {
     use crate::{Coupling, StudyConfig};
 
     fn record(id: &str) -> CaseRecord {
-        let plan = truck_case(&StudyConfig::default(), Coupling::OneWay, 40.0, 1);
+        let plan = truck_case(&StudyConfig::default(), Coupling::OneWay, 40.0, 1).unwrap();
         let mut metrics = CaseMetrics::new(&plan, &plan.record, 30.0).unwrap();
         // Every wheel before the deck (x = −1 m), so no peak force counts.
         let mut row = vec![-1.0; plan.record.len()];

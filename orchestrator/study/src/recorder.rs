@@ -5,9 +5,13 @@ use fmi2_schema::DataType;
 use orchestrator::master::{RecordError, Recorder};
 
 use crate::analysis::CaseMetrics;
-use crate::config::left_tire;
 use crate::plan::CasePlan;
 use crate::results::Trace;
+
+/// The recorded column of axle `axle`'s (from 0) left tire force, `truck.F_tire[2·axle + 1]`.
+pub fn left_tire(axle: usize) -> String {
+    format!("truck.F_tire[{}]", 2 * axle + 1)
+}
 
 /// Keep every this many rows of a plotted history (5 ms at the default 1 ms step).
 const TRACE_EVERY: usize = 5;
@@ -79,7 +83,6 @@ impl Recorder for StudyRecorder<'_> {
             trace.time.push(time);
             trace.front_position.push(values[*x]);
             trace.deflection.push(values[*w]);
-            assert_eq!(trace.tire.len(), tires.len(), "one history per axle");
             for (history, &c) in trace.tire.iter_mut().zip(tires) {
                 history.push(values[c]);
             }

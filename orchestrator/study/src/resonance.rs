@@ -47,7 +47,12 @@ pub const TIRE_DAMPING_SPEEDS: usize = 3;
 
 /// Speeds of the tire-damping side study: the slowest [`TIRE_DAMPING_SPEEDS`] speeds whose
 /// one-way cases resonate (module text), or the slowest speed when none does.
-pub fn tire_damping_speeds(config: &StudyConfig, deck_hz: &[f64], truck_hz: &[f64]) -> Vec<f64> {
+pub fn tire_damping_speeds(
+    config: &StudyConfig,
+    deck_hz: &[f64],
+    vehicle: &crate::vehicles::VehicleModel,
+) -> Vec<f64> {
+    let truck_hz = &vehicle.frequencies_hz;
     let mut speeds = config.speeds_mph.clone();
     speeds.sort_by(f64::total_cmp);
     speeds.dedup();
@@ -67,20 +72,6 @@ pub fn tire_damping_speeds(config: &StudyConfig, deck_hz: &[f64], truck_hz: &[f6
     }
 }
 
-/// The vehicle's natural frequencies (Hz, ascending) on the rigid road.
-pub fn truck_frequencies(config: &StudyConfig) -> Result<Vec<f64>, crate::StudyError> {
-    Ok(match &config.vehicle {
-        crate::Vehicle::Hs20 => truck_model::Truck::new(config.truck.clone())?
-            .natural_modes()
-            .iter()
-            .map(|m| m.frequency_hz)
-            .collect(),
-        crate::Vehicle::Unit { params, .. } => {
-            vehicle::Vehicle::new((**params).clone())?.natural_frequencies()
-        }
-    })
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -88,10 +79,9 @@ mod tests {
     #[test]
     fn the_default_truck_has_a_mode_in_step_with_the_plate_deck() {
         let config = StudyConfig::default();
-        let deck = plate::Plate::new(config.deck.clone()).unwrap();
-        let f1 = deck.frequencies_hz()[0];
+        let f1 = config.bridge.facts(&[]).unwrap().frequencies_hz[0];
         assert!((f1 - 3.64).abs() < 0.05, "{f1}");
-        let truck = truck_frequencies(&config).unwrap();
+        let truck = config.vehicle.model().unwrap().frequencies_hz;
         let f = mode_in_step(f1, &truck).expect("a truck mode near the deck");
         assert!((f / f1 - 1.0).abs() <= BAND);
         // 40 and 45 mph build up (≥ 7.5 cycles), 50 mph and above do not.

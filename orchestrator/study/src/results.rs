@@ -70,7 +70,7 @@ pub struct TireDampingStudy {
 pub struct StudyResults {
     /// The configuration run.
     pub config: StudyConfig,
-    /// The HS20-44 static reference: static wheel loads at the worst position.
+    /// The vehicle's static reference: static wheel loads at the worst position.
     pub static_reference: StaticReference,
     /// Maximum deflection of the dissertation's crawl (static loads at `crawl_mph`), if run.
     pub crawl_deflection: Option<f64>,
@@ -89,6 +89,8 @@ pub struct StudyResults {
     pub simulated_seconds: f64,
     /// The deck's lowest natural frequencies (Hz, ascending), of the modes the cases use.
     pub deck_frequencies_hz: Vec<f64>,
+    /// The vehicle: its unit, wheels, axle names, static loads and frequencies.
+    pub vehicle: crate::vehicles::VehicleModel,
     /// The truck's natural frequencies on the rigid road (Hz, ascending).
     pub truck_frequencies_hz: Vec<f64>,
     /// What was run besides the cases.

@@ -30,18 +30,14 @@ use orchestrator::ssp::{self, ParameterStyle, SspError, System};
 use rayon::prelude::*;
 
 use crate::analysis::CaseMetrics;
-use crate::fe::FeDeck;
 use crate::plan::{CasePlan, Value, moving_load_case, peak_load_case, truck_case};
-use crate::plate::{Plate, PlateParams};
 use crate::record::{
     CaseEntry, CaseRecord, Dependency, Manifest, ManifestPart, RECORD_FORMAT, RESOURCES, SSP_DIR,
 };
 use crate::recorder::StudyRecorder;
 use crate::results::{CaseOutcome, RunInfo, SideStudy, StudyResults, TireDampingStudy, Trace};
-use crate::static_reference::{
-    StaticReference, WheelLoads, worst_position, worst_position_beam, worst_position_fe,
-};
-use crate::{Bridge, Coupling, StudyConfig, StudyError};
+use crate::static_reference::{StaticReference, WheelLoads};
+use crate::{Coupling, StudyConfig, StudyError};
 
 /// Why a study run failed; each names the file or case (causes boxed: the enum stays
 /// small on the success path).
@@ -181,14 +177,9 @@ pub struct Settings {
     /// Also write a self-contained `.ssp` archive per case (each with its own FMUs) beside
     /// its SSD.
     pub ssp_archives: bool,
-    /// Run the side studies (tables 14 and 15) and the D1 sensitivity.
-    pub side_studies: bool,
     /// Worker threads (default: all cores).
     pub jobs: Option<usize>,
-    /// The coupling of every co-simulation (default: explicit Jacobi) and the iterative
-    /// coupling's options.
-    pub algorithm: &'static AlgorithmEntry,
-    /// Options of `--algorithm iterative`.
+    /// Options of the iterative coupling (the algorithm is the study's `algorithm`).
     pub iterative: IterativeOptions,
     /// Pass input derivatives to the units that interpolate (default off: the golden
     /// numbers hold their inputs).
@@ -216,47 +207,6 @@ impl Progress for () {
 
 /// The units every study needs besides its vehicle and bridge.
 const UNITS: [&str; 2] = ["road", "moving_loads"];
-
-/// The deck of a configuration, for the static references: the plate, the FE deck or the beam.
-enum Deck {
-    Plate(Box<Plate>),
-    Fe(Box<FeDeck>),
-    Beam(Box<crate::beam::Beam>),
-}
-
-impl Deck {
-    fn new(config: &StudyConfig) -> Result<Self> {
-        Ok(match config.bridge {
-            Bridge::Plate => Deck::Plate(Box::new(
-                Plate::new(config.deck.clone()).map_err(StudyError::from)?,
-            )),
-            Bridge::Fe => Deck::Fe(Box::new(
-                FeDeck::new(config.fe.params(&config.deck)?).map_err(StudyError::from)?,
-            )),
-            Bridge::Beam => Deck::Beam(Box::new(
-                crate::beam::Beam::new(config.beam.clone()).map_err(StudyError::from)?,
-            )),
-        })
-    }
-
-    /// The lowest natural frequencies (Hz) of the modes the cases use.
-    fn frequencies_hz(&self) -> Vec<f64> {
-        match self {
-            Deck::Plate(plate) => plate.frequencies_hz(),
-            Deck::Fe(deck) => deck.frequencies_hz(),
-            Deck::Beam(beam) => beam.frequencies_hz(),
-        }
-    }
-
-    /// The worst static position of `loads` for the monitor point, on this deck's own modes.
-    fn worst(&self, loads: &WheelLoads, x: f64, y: f64) -> StaticReference {
-        match self {
-            Deck::Plate(plate) => worst_position(plate, loads, x, y, 0.05),
-            Deck::Fe(deck) => worst_position_fe(deck, loads, x, y, 0.05),
-            Deck::Beam(beam) => worst_position_beam(beam, loads, 0.05),
-        }
-    }
-}
 
 /// A case and what to keep of it.
 struct Job {
@@ -288,6 +238,10 @@ struct StudyPlan {
     static_reference: StaticReference,
     /// The deck's natural frequencies (Hz).
     deck_frequencies_hz: Vec<f64>,
+    /// The vehicle's natural frequencies (Hz).
+    truck_frequencies_hz: Vec<f64>,
+    /// The vehicle.
+    vehicle: crate::vehicles::VehicleModel,
     /// Side studies with their static deflections; their maxima come from the runs.
     side_studies: Vec<SideStudy>,
     /// The coupling and D1 of the D1-sensitivity runs, if they run.
@@ -357,6 +311,7 @@ fn write_case_files(system: &System, name: &str, settings: &Settings) -> Result<
 /// Run one case's system on the master and reduce it as the study does.
 fn reduce(
     system: &System,
+    algorithm: &'static AlgorithmEntry,
     plan: &CasePlan,
     deck_span: f64,
     keep_trace: bool,
@@ -368,7 +323,7 @@ fn reduce(
         stop: plan.stop_time,
         step: plan.step,
         record: Record::Variables(plan.record.clone()),
-        algorithm: settings.algorithm,
+        algorithm,
         iterative: settings.iterative,
         input_derivatives: settings.input_derivatives,
         ..Options::default()
@@ -392,7 +347,12 @@ fn reduce(
     Ok((metrics, recorder.trace.take()))
 }
 
-fn simulate(job: Job, settings: &Settings, progress: &dyn Progress) -> Result<Done> {
+fn simulate(
+    job: Job,
+    algorithm: &'static AlgorithmEntry,
+    settings: &Settings,
+    progress: &dyn Progress,
+) -> Result<Done> {
     if progress.cancelled() {
         return Err(RunError::Interrupted);
     }
@@ -400,6 +360,7 @@ fn simulate(job: Job, settings: &Settings, progress: &dyn Progress) -> Result<Do
     write_case_files(&system, &job.plan.name, settings)?;
     let (metrics, trace) = reduce(
         &system,
+        algorithm,
         &job.plan,
         job.deck_span,
         job.keep_trace,
@@ -448,10 +409,15 @@ impl<R: Recorder> Recorder for Cancellable<'_, R> {
 }
 
 /// Run `jobs` on the pool; the first failure stops the study.
-fn run_all(jobs: Vec<Job>, settings: &Settings, progress: &dyn Progress) -> Result<Vec<Done>> {
+fn run_all(
+    jobs: Vec<Job>,
+    algorithm: &'static AlgorithmEntry,
+    settings: &Settings,
+    progress: &dyn Progress,
+) -> Result<Vec<Done>> {
     jobs.into_par_iter()
         .map(|job| {
-            let result = simulate(job, settings, progress);
+            let result = simulate(job, algorithm, settings, progress);
             progress.advance();
             result
         })
@@ -467,7 +433,7 @@ fn keeps_trace(config: &StudyConfig, coupling: Coupling, speed: f64, seed: u32) 
     };
     let speeds = &config.speeds_mph;
     let picks = [speeds.first(), speeds.get(speeds.len() / 2), speeds.last()];
-    coupling == traced && Some(&seed) == config.seeds.first() && picks.contains(&Some(&speed))
+    coupling == traced && seed == config.road.first_seed && picks.contains(&Some(&speed))
 }
 
 /// Fail early, naming the file, when a unit the study needs is not packaged; open each
@@ -475,10 +441,8 @@ fn keeps_trace(config: &StudyConfig, coupling: Coupling, speed: f64, seed: u32) 
 /// instead of unpacking and loading each unit again (the fixed cost of a case).
 fn check_units(config: &StudyConfig, settings: &Settings) -> Result<Vec<orchestrator::fmu::Fmu>> {
     let mut open = Vec::new();
-    for unit in UNITS
-        .into_iter()
-        .chain([config.vehicle_fmu(), config.bridge.fmu()])
-    {
+    let vehicle = config.vehicle.model()?.fmu;
+    for unit in UNITS.into_iter().chain([vehicle, config.bridge.fmu()]) {
         let path = settings.fmu_dir.join(format!("{unit}.fmu"));
         if !path.is_file() {
             return Err(RunError::MissingUnit { path });
@@ -508,10 +472,8 @@ fn share_units(config: &StudyConfig, settings: &Settings) -> Result<()> {
         path: dir.clone(),
         cause,
     })?;
-    for unit in UNITS
-        .into_iter()
-        .chain([config.vehicle_fmu(), config.bridge.fmu()])
-    {
+    let vehicle = config.vehicle.model()?.fmu;
+    for unit in UNITS.into_iter().chain([vehicle, config.bridge.fmu()]) {
         let file = format!("{unit}.fmu");
         let (from, to) = (settings.fmu_dir.join(&file), dir.join(&file));
         // Through a temporary name: a case reading the folder never sees half an FMU.
@@ -542,13 +504,13 @@ fn truck_couplings(config: &StudyConfig) -> Vec<Coupling> {
 }
 
 /// The side studies' loads (tables 14 and 15): one and two 10,000 lb loads 10 ft apart.
-fn side_loads(config: &StudyConfig) -> [(String, WheelLoads); 2] {
+fn side_loads(config: &StudyConfig, wheels: usize) -> [(String, WheelLoads); 2] {
     use us_customary::{FOOT, LBF};
     let load = 10_000.0 * LBF;
     [
         (
             "one 10,000 lb load".to_owned(),
-            WheelLoads::in_line(&[0.0], &[load], config.lateral_offset, config.wheels()),
+            WheelLoads::in_line(&[0.0], &[load], config.lateral_offset, wheels),
         ),
         (
             "two 10,000 lb loads 10 ft apart".to_owned(),
@@ -556,19 +518,25 @@ fn side_loads(config: &StudyConfig) -> [(String, WheelLoads); 2] {
                 &[0.0, -10.0 * FOOT],
                 &[load, load],
                 config.lateral_offset,
-                config.wheels(),
+                wheels,
             ),
         ),
     ]
 }
 
 /// Plan the first round: the truck cases, the crawl, the side studies and the D1 runs.
-fn plan_study(config: &StudyConfig, settings: &Settings) -> Result<StudyPlan> {
-    let deck = &config.deck;
-    let (x_mon, y_mon) = config.monitor();
-    let model = Deck::new(config)?;
-    let truck = WheelLoads::of_vehicle(config, config.lateral_offset)?;
-    let static_reference = model.worst(&truck, x_mon, y_mon);
+fn plan_study(config: &StudyConfig) -> Result<StudyPlan> {
+    let vehicle = config.vehicle.model()?;
+    let truck = vehicle.static_loads(config.lateral_offset)?;
+    let sides = if config.side_studies {
+        side_loads(config, vehicle.wheels()).to_vec()
+    } else {
+        Vec::new()
+    };
+    let mut loads = vec![&truck];
+    loads.extend(sides.iter().map(|(_, l)| l));
+    let facts = config.bridge.facts(&loads)?;
+    let static_reference = facts.references[0];
     let job = |plan, keep_trace, kind| Job {
         plan,
         deck_span: config.span(),
@@ -576,11 +544,12 @@ fn plan_study(config: &StudyConfig, settings: &Settings) -> Result<StudyPlan> {
         kind,
     };
     let couplings = truck_couplings(config);
+    let seeds = config.seeds();
     let mut jobs = Vec::new();
     for &coupling in &couplings {
         for &speed in &config.speeds_mph {
-            for &seed in &config.seeds {
-                let plan = truck_case(config, coupling, speed, seed);
+            for &seed in &seeds {
+                let plan = truck_case(config, coupling, speed, seed)?;
                 let keep = keeps_trace(config, coupling, speed, seed);
                 jobs.push(job(plan, keep, JobKind::Truck));
             }
@@ -592,57 +561,51 @@ fn plan_study(config: &StudyConfig, settings: &Settings) -> Result<StudyPlan> {
 
     let mut side_studies = Vec::new();
     let mut sensitivity = None;
-    if settings.side_studies {
-        for (k, (title, loads)) in side_loads(config).into_iter().enumerate() {
-            let r = model.worst(&loads, x_mon, y_mon);
+    let mut tire_damping = None;
+    let first_seed = config.road.first_seed;
+    if config.side_studies {
+        for (k, ((title, loads), r)) in sides.iter().zip(&facts.references[1..]).enumerate() {
             side_studies.push(SideStudy {
-                title,
+                title: title.clone(),
                 static_deflection: r.deflection,
                 maxima: Vec::new(),
             });
             for &speed in &config.speeds_mph {
                 let plan =
-                    moving_load_case(config, format!("side{}_{speed}mph", k + 1), &loads, speed);
+                    moving_load_case(config, format!("side{}_{speed}mph", k + 1), loads, speed);
                 jobs.push(job(plan, false, JobKind::Side(k)));
             }
         }
-        // D1 does not enter the FE T-beam model (its section has its own stiffness).
-        let d1_matters =
-            config.bridge == Bridge::Plate || (config.bridge == Bridge::Fe && config.fe.model == 1);
-        let coupling = couplings.first().copied().filter(|_| d1_matters);
-        if let (Some(coupling), Some(&seed)) = (coupling, config.seeds.first()) {
-            let d1 = deck.h_torsion;
+        // D1 enters only the plate equations (not the T-beam's section, nor a beam).
+        if let (Some(&coupling), Some((bridge, d1))) =
+            (couplings.first(), config.bridge.with_d1_of_h())
+        {
             let varied = StudyConfig {
-                deck: PlateParams {
-                    d1: Some(d1),
-                    ..deck.clone()
-                },
+                bridge,
                 ..config.clone()
             };
             for &speed in &config.speeds_mph {
-                let mut plan = truck_case(&varied, coupling, speed, seed);
+                let mut plan = truck_case(&varied, coupling, speed, first_seed)?;
                 plan.name = format!("d1-sensitivity_{}", plan.name);
                 jobs.push(job(plan, false, JobKind::Sensitivity));
             }
             sensitivity = Some((coupling, d1));
         }
-    }
-    let mut tire_damping = None;
-    if let (true, Some(&seed)) = (settings.side_studies, config.seeds.first()) {
-        let (other, words) = config.tire_damping_counterpart();
-        let truck_hz = crate::resonance::truck_frequencies(config)?;
-        let deck_hz = model.frequencies_hz();
-        for speed in crate::resonance::tire_damping_speeds(config, &deck_hz, &truck_hz) {
+        let (other, words) = config.vehicle.tire_damping_counterpart()?;
+        let other = StudyConfig {
+            vehicle: other,
+            ..config.clone()
+        };
+        let deck_hz = &facts.frequencies_hz;
+        for speed in crate::resonance::tire_damping_speeds(config, deck_hz, &vehicle) {
             for &coupling in &couplings {
-                let mut plan = truck_case(&other, coupling, speed, seed);
+                let mut plan = truck_case(&other, coupling, speed, first_seed)?;
                 plan.name = format!("tire-damping_{}", plan.name);
                 jobs.push(job(plan, false, JobKind::TireDamping));
             }
         }
-        let study = match config.tire_damping() {
-            Some(0.0) if config.vehicle == crate::Vehicle::Hs20 => {
-                "undamped tires (0 N·s/m, the seed's)".to_owned()
-            }
+        let study = match vehicle.tire_damping() {
+            Some(0.0) if vehicle.is_seed_truck => "undamped tires (0 N·s/m, the seed's)".to_owned(),
             Some(0.0) => "undamped tires (0 N·s/m)".to_owned(),
             Some(c) => format!("{c} N·s/m per wheel"),
             None => "the tire damping given per wheel".to_owned(),
@@ -650,14 +613,16 @@ fn plan_study(config: &StudyConfig, settings: &Settings) -> Result<StudyPlan> {
         tire_damping = Some((study, words));
     }
     let peak_cases = if config.couplings.contains(&Coupling::PeakLoad) {
-        config.speeds_mph.len() * config.seeds.len()
+        config.speeds_mph.len() * seeds.len()
     } else {
         0
     };
     Ok(StudyPlan {
         jobs,
         static_reference,
-        deck_frequencies_hz: model.frequencies_hz(),
+        deck_frequencies_hz: facts.frequencies_hz,
+        truck_frequencies_hz: vehicle.frequencies_hz.clone(),
+        vehicle,
         side_studies,
         sensitivity,
         tire_damping,
@@ -698,12 +663,14 @@ fn assemble(
     let StudyPlan {
         static_reference,
         deck_frequencies_hz,
+        truck_frequencies_hz,
+        vehicle,
         mut side_studies,
         sensitivity,
         tire_damping,
         ..
     } = plan;
-    let first_seed = config.seeds.first().copied();
+    let first_seed = Some(config.road.first_seed);
     // The study's own first-realization impact of each truck coupling and speed.
     let baseline = |coupling: Option<Coupling>, speed: f64| {
         done.iter()
@@ -769,8 +736,8 @@ fn assemble(
     }
     traces.sort_by(|a, b| a.speed_mph.total_cmp(&b.speed_mph));
     let mut d1_sensitivity = Vec::new();
-    if let (Some((coupling, d1)), Some(&seed), false) =
-        (sensitivity, config.seeds.first(), varied.is_empty())
+    if let (Some((coupling, d1)), seed, false) =
+        (sensitivity, config.road.first_seed, varied.is_empty())
     {
         let baseline: Vec<f64> = cases
             .iter()
@@ -778,7 +745,7 @@ fn assemble(
             .map(|c| c.metrics.impact(static_reference.deflection))
             .collect();
         let mean = |v: &[f64]| v.iter().sum::<f64>() / v.len().max(1) as f64;
-        d1_sensitivity.push((config.deck.d1_effective(), mean(&baseline)));
+        d1_sensitivity.push((config.bridge.d1(), mean(&baseline)));
         d1_sensitivity.push((d1, mean(&varied)));
     }
     Ok(StudyResults {
@@ -792,10 +759,11 @@ fn assemble(
         wall_seconds: 0.0,
         simulated_seconds,
         deck_frequencies_hz,
-        truck_frequencies_hz: crate::resonance::truck_frequencies(config)?,
+        truck_frequencies_hz,
+        vehicle,
         run: RunInfo {
             ssp: settings.write_ssp,
-            side_studies: settings.side_studies,
+            side_studies: config.side_studies,
         },
         tire_damping,
         fe_companion: None,
@@ -811,21 +779,33 @@ fn pool(settings: &Settings) -> Result<rayon::ThreadPool> {
     Ok(builder.build()?)
 }
 
+/// The master's coupling algorithm of `config.algorithm`.
+fn algorithm_of(config: &StudyConfig) -> Result<&'static AlgorithmEntry> {
+    orchestrator::master::algorithm(&config.algorithm).ok_or_else(|| {
+        RunError::Study(StudyError::invalid(
+            "algorithm",
+            format!("{:?}", config.algorithm),
+            "not a coupling algorithm".into(),
+        ))
+    })
+}
+
 /// Run the study `config`: plan → run → derive peak loads → run → assemble.
 pub fn run(
     config: &StudyConfig,
     settings: &Settings,
     progress: &dyn Progress,
 ) -> Result<StudyResults> {
+    let algorithm = algorithm_of(config)?;
     let _open = check_units(config, settings)?;
     let clock = std::time::Instant::now();
-    let mut plan = plan_study(config, settings)?;
+    let mut plan = plan_study(config)?;
     progress.start((plan.jobs.len() + plan.peak_cases) as u64);
     let pool = pool(settings)?;
     let jobs = std::mem::take(&mut plan.jobs);
-    let mut done = pool.install(|| run_all(jobs, settings, progress))?;
+    let mut done = pool.install(|| run_all(jobs, algorithm, settings, progress))?;
     let peak_jobs = peak_load_jobs(config, &done)?;
-    done.extend(pool.install(|| run_all(peak_jobs, settings, progress))?);
+    done.extend(pool.install(|| run_all(peak_jobs, algorithm, settings, progress))?);
     let mut results = assemble(config, settings, plan, done)?;
     results.wall_seconds = clock.elapsed().as_secs_f64();
     Ok(results)
@@ -869,7 +849,10 @@ fn part_of(config: &StudyConfig, jobs: &[Job]) -> Result<ManifestPart> {
     if config.couplings.contains(&Coupling::PeakLoad) {
         // A peak-load case's name, stop time and records do not depend on its forces: plan it
         // with the static axle loads to describe it; it runs with its dependency's peaks.
-        let loads = WheelLoads::static_truck(&config.truck, config.lateral_offset)?;
+        let loads = config
+            .vehicle
+            .model()?
+            .static_loads(config.lateral_offset)?;
         let axle_loads: Vec<f64> = loads.forces.iter().step_by(2).copied().collect();
         for job in jobs
             .iter()
@@ -886,15 +869,15 @@ fn part_of(config: &StudyConfig, jobs: &[Job]) -> Result<ManifestPart> {
         }
     }
     Ok(ManifestPart {
-        bridge: config.bridge.name().to_owned(),
-        deck_span: config.deck.a,
+        bridge: config.bridge.kind().name().to_owned(),
+        deck_span: config.span(),
         cases,
     })
 }
 
 /// The manifest part of `config`'s cases (what [`plan`] writes), without writing anything.
-pub fn manifest_part(config: &StudyConfig, settings: &Settings) -> Result<ManifestPart> {
-    part_of(config, &plan_study(config, settings)?.jobs)
+pub fn manifest_part(config: &StudyConfig) -> Result<ManifestPart> {
+    part_of(config, &plan_study(config)?.jobs)
 }
 
 /// Plan `config` into the folder `settings.out` without running a case: every unit once in
@@ -907,7 +890,7 @@ pub fn plan(config: &StudyConfig, settings: &Settings) -> Result<ManifestPart> {
         ..settings.clone()
     };
     let _open = check_units(config, &settings)?;
-    let plan = plan_study(config, &settings)?;
+    let plan = plan_study(config)?;
     let pool = pool(&settings)?;
     pool.install(|| {
         plan.jobs.par_iter().try_for_each(|job| {
@@ -983,6 +966,7 @@ pub fn run_case(
     })?;
     let (metrics, history) = reduce(
         &system,
+        algorithm_of(config)?,
         &plan,
         part.deck_span,
         entry.history,
@@ -1017,7 +1001,7 @@ pub fn collect(
     if !missing.is_empty() {
         return Err(RunError::MissingRecords { missing });
     }
-    let mut plan = plan_study(config, settings)?;
+    let mut plan = plan_study(config)?;
     let mut wall = 0.0;
     let mut load = |job: Job| -> Result<Done> {
         let record = crate::record::read_record(dir, &job.plan.name)?.ok_or_else(|| {

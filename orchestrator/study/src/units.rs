@@ -36,6 +36,45 @@ pub fn parse_length(text: &str) -> Result<f64, String> {
     Ok(value * factor)
 }
 
+/// A length as the study file gives it: a number (metres) or a string with a unit (the
+/// schema of every length key; the values are `f64` metres).
+#[derive(serde::Deserialize, schemars::JsonSchema)]
+#[serde(untagged)]
+pub enum Length {
+    /// Metres.
+    Metres(f64),
+    /// A number with a unit: `112.5ft`, `34.29m`, `6.96in`, `580mm`, `58cm`.
+    Text(String),
+}
+
+impl Length {
+    fn metres<E: serde::de::Error>(self) -> Result<f64, E> {
+        match self {
+            Length::Metres(v) => Ok(v),
+            Length::Text(t) => parse_length(&t).map_err(E::custom),
+        }
+    }
+}
+
+/// Deserialize a [`Length`] into metres (`#[serde(deserialize_with)]`).
+pub fn length<'de, D: serde::Deserializer<'de>>(d: D) -> Result<f64, D::Error> {
+    <Length as serde::Deserialize>::deserialize(d)?.metres()
+}
+
+/// Deserialize an optional [`Length`] into metres.
+pub fn opt_length<'de, D: serde::Deserializer<'de>>(d: D) -> Result<Option<f64>, D::Error> {
+    length(d).map(Some)
+}
+
+/// Deserialize an optional list of [`Length`]s into metres.
+pub fn opt_lengths<'de, D: serde::Deserializer<'de>>(d: D) -> Result<Option<Vec<f64>>, D::Error> {
+    <Vec<Length> as serde::Deserialize>::deserialize(d)?
+        .into_iter()
+        .map(Length::metres)
+        .collect::<Result<_, _>>()
+        .map(Some)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -23,11 +23,15 @@ fn the_sections_own_mass_gives_the_plate_the_fe_t_beams_frequency() {
     // Frequencies scale as 1/√(ρh) for a plate: the same ratio to rounding.
     let scaled = mass.plate_f1 / ratio.sqrt();
     assert!((mass.plate_f1_section_mass / scaled - 1.0).abs() < 1e-9);
+    let bridge_study::Bridge::Fe(deck) = config.bridge.as_kind(bridge_study::BridgeKind::Fe) else {
+        panic!("an FE deck")
+    };
     assert_eq!(
-        config.fe.model, 2,
+        deck.model,
+        bridge_study::bridges::FeModel::TBeam,
         "the study's FE deck is the T-beam model"
     );
-    let fe = FeDeck::new(config.fe.params(&config.deck).unwrap()).unwrap();
+    let fe = FeDeck::new(deck.params()).unwrap();
     let fe_f1 = fe.frequencies_hz()[0];
     let off = mass.plate_f1_section_mass / fe_f1 - 1.0;
     eprintln!(

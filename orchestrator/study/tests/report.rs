@@ -10,17 +10,17 @@ use bridge_study::static_reference::StaticReference;
 use bridge_study::{Coupling, StudyConfig};
 
 fn synthetic() -> StudyResults {
-    let config = StudyConfig {
+    let mut config = StudyConfig {
         speeds_mph: vec![40.0, 65.0],
-        seeds: vec![1, 2],
         ..StudyConfig::default()
     };
+    config.road.realizations = 2;
     let mut cases = Vec::new();
     for &coupling in &config.couplings {
         for &speed in &config.speeds_mph {
-            for &seed in &config.seeds {
-                let plan = truck_case(&config, Coupling::OneWay, speed, seed);
-                let mut metrics = CaseMetrics::new(&plan, &plan.record, config.deck.a).unwrap();
+            for seed in config.seeds() {
+                let plan = truck_case(&config, Coupling::OneWay, speed, seed).unwrap();
+                let mut metrics = CaseMetrics::new(&plan, &plan.record, config.span()).unwrap();
                 let mut row = vec![0.0; plan.record.len()];
                 row[0] = 0.006 + 1e-4 * f64::from(seed) + 1e-5 * speed;
                 row[1] = 20e3;
@@ -63,6 +63,7 @@ fn synthetic() -> StudyResults {
         simulated_seconds: 40.0,
         deck_frequencies_hz: vec![3.64, 3.9],
         truck_frequencies_hz: vec![1.2, 3.5, 10.0],
+        vehicle: bridge_study::Vehicle::default().model().unwrap(),
         run: RunInfo {
             ssp: true,
             side_studies: true,
@@ -179,7 +180,7 @@ fn the_report_explains_the_deck_mass_and_plots_both_decks() {
     let mass = bridge_study::deck_mass::DeckMass::of(&StudyConfig::default()).unwrap();
     let mut results = synthetic();
     let mut fe = synthetic();
-    fe.config.bridge = bridge_study::Bridge::Fe;
+    fe.config.bridge = fe.config.bridge.as_kind(bridge_study::BridgeKind::Fe);
     fe.deck_frequencies_hz = vec![2.60, 2.98];
     for case in &mut fe.cases {
         case.metrics.max_deflection *= 0.9;
@@ -211,7 +212,10 @@ fn the_report_explains_the_deck_mass_and_plots_both_decks() {
          cycles during crossings below 46 mph"
             .to_owned(),
         "the FE deck's 2.60 Hz has no truck mode within 15 % of it".to_owned(),
-        format!("--rho {:.1}", mass.section_rho(&StudyConfig::default())),
+        format!(
+            "--set bridge.density={:.1}",
+            mass.section_rho(&StudyConfig::default())
+        ),
     ] {
         assert!(section.contains(&needle), "{needle} missing from {section}");
     }

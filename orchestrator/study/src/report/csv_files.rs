@@ -4,7 +4,7 @@
 use std::path::{Path, PathBuf};
 
 use crate::aashto::standard_impact;
-use crate::config::left_tire;
+use crate::recorder::left_tire;
 use crate::report::ReportError;
 use crate::results::StudyResults;
 
@@ -39,7 +39,7 @@ pub(crate) fn write_all(
     out_dir: &Path,
 ) -> Result<Vec<PathBuf>, ReportError> {
     let static_w = results.static_reference.deflection;
-    let axles = results.config.axles();
+    let axles = results.vehicle.axles();
     let mut files = Vec::new();
     let mut header: Vec<String> = [
         "case",
@@ -54,7 +54,7 @@ pub(crate) fn write_all(
     .to_vec();
     for quantity in ["tire", "susp"] {
         header.extend(
-            (0..axles).map(|a| format!("peak_{quantity}_{}_N", results.config.axle_name(a))),
+            (0..axles).map(|a| format!("peak_{quantity}_{}_N", results.vehicle.axle_names[a])),
         );
     }
     let header: Vec<&str> = header.iter().map(String::as_str).collect();
@@ -153,12 +153,7 @@ pub(crate) fn write_all(
                 vec![
                     c.name().to_owned(),
                     v.to_string(),
-                    results
-                        .config
-                        .seeds
-                        .first()
-                        .map(|s| s.to_string())
-                        .unwrap_or_default(),
+                    results.config.road.first_seed.to_string(),
                     own.to_string(),
                     other.to_string(),
                     study.study.clone(),

@@ -5,20 +5,21 @@ use std::fmt::Write;
 
 use us_customary::{FOOT, MPH, SLUG_PER_FT3};
 
+use crate::bridges::FeModel;
 use crate::deck_mass::DeckMass;
 use crate::resonance::{BAND, MIN_CYCLES, mode_in_step};
 use crate::results::StudyResults;
-use crate::{Bridge, StudyConfig};
+use crate::{Bridge, BridgeKind, StudyConfig};
 
 /// The plate's and the FE deck's fundamentals (Hz) of these results and their companion.
 fn fundamentals(results: &StudyResults) -> (Option<f64>, Option<f64>) {
     let f1 = |r: &StudyResults| r.deck_frequencies_hz.first().copied();
-    match (results.config.bridge, &results.fe_companion) {
-        (Bridge::Fe, _) => (None, f1(results)),
-        (Bridge::Plate, Some(fe)) => (f1(results), f1(fe)),
-        (Bridge::Plate, None) => (f1(results), None),
+    match (results.config.bridge.kind(), &results.fe_companion) {
+        (BridgeKind::Fe, _) => (None, f1(results)),
+        (BridgeKind::Plate, Some(fe)) => (f1(results), f1(fe)),
+        (BridgeKind::Plate, None) => (f1(results), None),
         // A beam has no plate mass to compare.
-        (Bridge::Beam, _) => (None, None),
+        (BridgeKind::Beam, _) => (None, None),
     }
 }
 
@@ -27,7 +28,7 @@ fn fundamentals(results: &StudyResults) -> (Option<f64>, Option<f64>) {
 /// cycles a resonance needs (module `resonance`).
 fn in_step(config: &StudyConfig, deck_hz: f64, truck_hz: &[f64]) -> String {
     let length = config.vehicle_length();
-    let up_to = deck_hz * (config.deck.a + length) / MIN_CYCLES / MPH;
+    let up_to = deck_hz * (config.span() + length) / MIN_CYCLES / MPH;
     match mode_in_step(deck_hz, truck_hz) {
         Some(f) => format!(
             "{deck_hz:.2} Hz lies within {:.0} % of the truck's {f:.2} Hz mode and completes \
@@ -44,9 +45,15 @@ fn in_step(config: &StudyConfig, deck_hz: f64, truck_hz: &[f64]) -> String {
 /// The paragraph (HTML), or nothing when the deck cannot be computed (it ran, so it can).
 pub(crate) fn section(h: &mut String, results: &StudyResults) {
     let config = &results.config;
-    if config.bridge == Bridge::Beam {
+    let Some(deck) = config.bridge.plate() else {
         return;
-    }
+    };
+    // The FE deck of these results or of their companion, if it is the T-beam model.
+    let fe_deck = match &results.fe_companion {
+        Some(fe) => &fe.config.bridge,
+        None => &config.bridge,
+    };
+    let t_beam = matches!(fe_deck, Bridge::Fe(f) if f.model == FeModel::TBeam);
     let Ok(mass) = DeckMass::of(config) else {
         return;
     };
@@ -60,8 +67,8 @@ pub(crate) fn section(h: &mut String, results: &StudyResults) {
          diaphragms smeared over the deck) is <b>{:.0} kg/m²</b>, {:.2} times as much. A \
          plate's frequencies scale as 1/√(ρh): this plate's fundamental is <b>{:.2} Hz</b> \
          with the slab's mass and <b>{:.2} Hz</b> with the section's",
-        config.deck.h / FOOT,
-        config.deck.rho / SLUG_PER_FT3,
+        deck.h / FOOT,
+        deck.rho / SLUG_PER_FT3,
         mass.plate_per_area,
         mass.section_per_area,
         mass.section_per_area / mass.plate_per_area,
@@ -69,7 +76,7 @@ pub(crate) fn section(h: &mut String, results: &StudyResults) {
         mass.plate_f1_section_mass,
     );
     match fe_f1 {
-        Some(fe) if config.fe.model == 2 => {
+        Some(fe) if t_beam => {
             let _ = write!(
                 h,
                 ", against <b>{fe:.2} Hz</b> for the FE T-beam model, which carries its \
@@ -101,7 +108,7 @@ pub(crate) fn section(h: &mut String, results: &StudyResults) {
              road builds up on a deck in step with a truck mode: the plate's {}; {other}. So \
              the resonant speeds move with the mass, and the one-way impacts of the two decks \
              differ most where one resonates and the other does not. To run the plate with the section's mass: \
-             <code>--rho {:.1}</code> (kg/m³, with the same h).",
+             <code>--set bridge.density={:.1}</code> (kg/m³, with the same h).",
             in_step(config, plate, truck),
             mass.section_rho(config)
         );

@@ -16,10 +16,10 @@ fn pct(x: f64) -> String {
 pub fn road_text(config: &StudyConfig) -> String {
     let road = &config.road;
     let method = match road.method {
-        1 => "the dissertation's recursive filter",
-        _ => "the spectral method",
+        crate::config::RoadMethod::Filter => "the dissertation's recursive filter",
+        crate::config::RoadMethod::Spectral => "the spectral method",
     };
-    match road::IsoClass::from_fmi(road.iso_class) {
+    match road::IsoClass::from_fmi(road.iso_code()) {
         Ok(Some(class)) => format!(
             "ISO 8608 class {class:?} (Gd(n0) = {:.3e} m³, A = {:.3e} m³/cycle), {method}",
             class.gd_n0(),

@@ -6,11 +6,11 @@ use us_customary::{INCH, KIP};
 
 use super::Provenance;
 use super::headline::{headline, road_text};
+use crate::Coupling;
 use crate::aashto::{LRFD_DYNAMIC_ALLOWANCE, standard_impact};
 use crate::dissertation::{self, row_of};
 use crate::resonance;
 use crate::results::StudyResults;
-use crate::{Bridge, Coupling};
 
 fn esc(text: &str) -> String {
     text.replace('&', "&amp;")
@@ -53,7 +53,7 @@ pub(crate) fn page(
          <h1>Impact factor of the {} under the {}</h1>",
         esc(&deck_name(config)),
         esc(&deck_name(config)),
-        esc(&config.vehicle_text())
+        esc(&results.vehicle.text)
     );
     let _ = writeln!(h, "<p>Bridge: {}.</p>", esc(&bridge_text(config)));
     let summaries = results.summaries();
@@ -71,7 +71,7 @@ pub(crate) fn page(
         config.span() / 0.3048,
         config.speeds_mph.first().copied().unwrap_or(0.0),
         config.speeds_mph.last().copied().unwrap_or(0.0),
-        config.seeds.len(),
+        config.road.realizations,
         esc(&road_text(config)),
         static_w * 1e3,
         static_w / INCH,
@@ -177,38 +177,12 @@ pub(crate) fn page(
 
 /// The deck in a title: the chapter VII T-beam deck, or the user's.
 fn deck_name(config: &crate::StudyConfig) -> String {
-    let default = crate::StudyConfig::default();
-    match config.bridge {
-        Bridge::Beam => format!("{:.1} m beam", config.beam.l),
-        _ if config.deck == default.deck => "T-beam deck".to_owned(),
-        _ => format!("{:.1} m × {:.1} m deck", config.deck.a, config.deck.b),
-    }
+    config.bridge.text()
 }
 
 /// What the deck of these results is, in words.
 pub(crate) fn bridge_text(config: &crate::StudyConfig) -> String {
-    match config.bridge {
-        Bridge::Beam => format!(
-            "simply supported Euler–Bernoulli beam (bridge_beam), EI = {:.4e} N·m², m = {:.1} kg/m, \
-             {} modes",
-            config.beam.ei, config.beam.m, config.beam.modes
-        ),
-        Bridge::Plate => format!(
-            "orthotropic Levy plate (bridge_plate), {} × {} modes",
-            config.deck.modes_m, config.deck.modes_n
-        ),
-        Bridge::Fe => format!(
-            "finite elements (bridge_fe), {} on a {} × {} mesh, {} modes",
-            if config.fe.model == 2 {
-                "T-beam model (slab shell, eccentric girders and diaphragms)"
-            } else {
-                "orthotropic plate model"
-            },
-            config.fe.nx,
-            config.fe.ny,
-            config.fe.modes
-        ),
-    }
+    config.bridge.model_text()
 }
 
 /// The plate and the FE deck side by side, as the dissertation's table 25 sets its tables 23
@@ -342,7 +316,7 @@ fn forces_section(h: &mut String, results: &StudyResults) {
     } else {
         Coupling::OneWay
     };
-    if results.config.vehicle != crate::Vehicle::Hs20 {
+    if !results.vehicle.is_seed_truck {
         return vehicle_forces_section(h, results, coupling);
     }
     let _ = writeln!(
@@ -416,8 +390,12 @@ fn vehicle_forces_section(h: &mut String, results: &StudyResults, coupling: Coup
          its two wheels).</p><table><tr><th>speed (mph)</th>"
     );
     for what in ["suspension", "tire"] {
-        for axle in 0..config.axles() {
-            let _ = write!(h, "<th>{what}, {}</th>", esc(&config.axle_name(axle)));
+        for axle in 0..results.vehicle.axles() {
+            let _ = write!(
+                h,
+                "<th>{what}, {}</th>",
+                esc(&results.vehicle.axle_names[axle])
+            );
         }
     }
     h.push_str("</tr>\n");
@@ -430,11 +408,11 @@ fn vehicle_forces_section(h: &mut String, results: &StudyResults, coupling: Coup
             cases.iter().map(|c| f(c)).sum::<f64>() / cases.len() as f64 / 1e3
         };
         let _ = write!(h, "<tr><td>{speed:.0}</td>");
-        for axle in 0..config.axles() {
+        for axle in 0..results.vehicle.axles() {
             let v = mean(&|c| axle_of(&c.metrics.peak_axle_suspension(), axle));
             let _ = write!(h, "<td>{v:.2}</td>");
         }
-        for axle in 0..config.axles() {
+        for axle in 0..results.vehicle.axles() {
             let v = mean(&|c| axle_of(&c.metrics.peak_axle_tire(), axle));
             let _ = write!(h, "<td>{v:.2}</td>");
         }

@@ -205,19 +205,17 @@ pub(crate) mod tests {
     /// Study results of the default configuration's shape with made-up numbers, for the
     /// report's own tests (no FMU runs).
     pub(crate) fn small_results() -> StudyResults {
-        let config = StudyConfig {
-            seeds: vec![1, 2],
-            ..StudyConfig::default()
-        };
+        let mut config = StudyConfig::default();
+        config.road.realizations = 2;
         let static_w = 0.012;
         let mut cases = Vec::new();
         for (c, &coupling) in Coupling::ALL.iter().enumerate() {
             for &speed in &config.speeds_mph {
-                for &seed in &config.seeds {
+                for seed in config.seeds() {
                     // Any plan gives the metrics their column; peak-load has no truck case.
-                    let plan = truck_case(&config, Coupling::TwoWay, speed, seed);
+                    let plan = truck_case(&config, Coupling::TwoWay, speed, seed).unwrap();
                     let mut metrics =
-                        CaseMetrics::new(&plan, &["bridge.w_mon".to_owned()], config.deck.a)
+                        CaseMetrics::new(&plan, &["bridge.w_mon".to_owned()], config.span())
                             .unwrap();
                     let impact = 0.05 * (c + 1) as f64 + 0.002 * speed + 0.01 * seed as f64;
                     metrics.observe(1.0, &[static_w * (1.0 + impact)]);
@@ -272,6 +270,7 @@ pub(crate) mod tests {
             simulated_seconds: 10.0,
             deck_frequencies_hz: vec![3.6],
             truck_frequencies_hz: vec![2.0],
+            vehicle: config.vehicle.model().unwrap(),
             run: RunInfo {
                 ssp: false,
                 side_studies: true,

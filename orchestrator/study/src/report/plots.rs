@@ -1,7 +1,7 @@
 //! The report's plots, as [`chart`](crate::chart) figures: each is a list of series, so a
 //! new curve (another deck, another table) is one more entry.
 
-use crate::Bridge;
+use crate::BridgeKind;
 use crate::aashto::{LRFD_DYNAMIC_ALLOWANCE, standard_impact};
 use crate::chart::{Chart, Figure, Marker, Series, color, padded_range};
 use crate::dissertation::{self, SPEEDS_MPH};
@@ -89,10 +89,10 @@ fn impact_vs_speed(results: &StudyResults) -> Figure {
         100.0 * LRFD_DYNAMIC_ALLOWANCE,
     ));
     // The dissertation's points for its own decks (a beam has none).
-    let table = match results.config.bridge {
-        Bridge::Plate => Some(dissertation::TABLE_23),
-        Bridge::Fe => Some(dissertation::TABLE_24),
-        Bridge::Beam => None,
+    let table = match results.config.bridge.kind() {
+        BridgeKind::Plate => Some(dissertation::TABLE_23),
+        BridgeKind::Fe => Some(dissertation::TABLE_24),
+        BridgeKind::Beam => None,
     };
     if let Some(table) = table {
         series.push(Series::markers(
@@ -206,7 +206,7 @@ fn tire_forces(results: &StudyResults) -> Figure {
                 })
                 .collect();
             Chart {
-                title: format!("Left tire force, {} axle", results.config.axle_name(a)),
+                title: format!("Left tire force, {} axle", results.vehicle.axle_names[a]),
                 x_label: HISTORY_X.into(),
                 y_label: "tire force (kN)".into(),
                 series,
@@ -436,7 +436,7 @@ mod tests {
             assert!(
                 svg.contains(&format!(
                     "Left tire force, {} axle",
-                    results.config.axle_name(a)
+                    results.vehicle.axle_names[a]
                 )),
                 "{svg}"
             );

@@ -24,7 +24,7 @@ pub fn terminal_table(results: &StudyResults) -> String {
         results.config.span() / FOOT,
         static_w * 1e3,
         static_w / INCH,
-        results.config.seeds.len(),
+        results.config.road.realizations,
         super::road_text(&results.config)
     );
     for sentence in super::headline(results) {

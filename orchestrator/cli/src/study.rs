@@ -356,6 +356,13 @@ pub(crate) fn main(args: Args) -> Result<ExitCode> {
 /// may kill it) and runs again next time.
 fn run_cases(dir: &Path, ids: &[String]) -> Result<ExitCode> {
     let (manifest, study) = read_plan(dir)?;
+    if let Some(id) = ids.iter().find(|id| manifest.case(id).is_none()) {
+        return Err(anyhow::anyhow!(
+            "the plan in {} has no case {id:?}",
+            dir.display()
+        ))
+        .context(InvalidInput);
+    }
     let signals = Signals::install()?;
     let cancel = Bar::new(false, &signals);
     let mut report = |id: &str, ran: bool| {

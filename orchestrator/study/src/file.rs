@@ -122,6 +122,16 @@ fn file_error(path: &Path, text: &str, e: &toml::de::Error) -> FileError {
         let expected = rest.split_once(", expected ").map_or("", |(_, e)| e);
         message = format!("unknown key {key} (expected {expected})");
     } else if !table.is_empty() {
+        // A value refused inside a table: the line of the quoted value, if it is quoted.
+        let quoted = message.split('"').nth(1).map(|q| format!("\"{q}\""));
+        if let Some(q) = quoted.filter(|q| q.len() > 2) {
+            line = text
+                .lines()
+                .enumerate()
+                .skip(line.saturating_sub(1))
+                .find(|(_, l)| l.contains(q.as_str()))
+                .map_or(line, |(i, _)| i + 1);
+        }
         message = format!("[{table}]: {message}");
     }
     FileError::At {

@@ -151,92 +151,95 @@ fn assert_refused(args: &[&str], needle: &str) {
 
 #[test]
 fn bad_options_and_missing_units_are_named() {
-    assert_refused(&["--speeds=-5"], "--speeds = -5: must be in [1, 200] mph");
+    assert_refused(&["--speeds=-5"], "speeds = -5: must be in [1, 200] mph");
     assert_refused_with(
         3,
         &["--fmu-dir", "/nonexistent/fmus"],
         "road.fmu is missing: run `cargo fmu`",
     );
-    assert_refused(&["--dx=-1"], "--dx = -1: must be finite and > 0");
+    assert_refused(
+        &["--set", "bridge.dx=-1"],
+        "bridge.dx = -1: must be finite and > 0",
+    );
     assert_refused(
         &["--couplings", "sideways"],
         "--couplings: unknown coupling \"sideways\"",
     );
+    assert_refused(&["--set", "bridge.ei=1e9"], "unknown field `ei`");
+    assert_refused(&["--set", "novalue"], "KEY=VALUE");
 }
 
-/// The options found wrong when the study was tried (issue 14): each refused before the run
-/// in the user's words, exit 2, nothing written.
+/// The keys found wrong when the study was tried (issue 14): each refused before the run
+/// by its key, exit 2, nothing written.
 #[test]
 fn every_option_is_checked_before_the_run() {
     assert_refused(
-        &["--lateral-offset", "10"],
-        "--lateral-offset = 10 m: puts wheel 1 at y = 10.86 m, off the 13.00 m wide deck",
+        &["--set", "lateral_offset=10"],
+        "lateral_offset = 10 m: puts wheel 1 at y = 10.86 m, off the 13.00 m wide deck",
     );
-    assert_refused(&["--lateral-offset=-21ft"], "--lateral-offset = -6.4008 m");
-    assert_refused(&["--iso-class", "9"], "--iso-class");
     assert_refused(
-        &["--roughness", "0"],
-        "--roughness = 0: must be in (0, 0.1]",
+        &["--set", "lateral_offset=\"-21ft\""],
+        "lateral_offset = -6.4008 m",
     );
-    assert_refused(&["--step", "1e-7"], "--step = 0.0000001");
-    assert_refused(&["--speeds", "0.01"], "--speeds = 0.01");
-    assert_refused(&["--realizations", "100000"], "--realizations");
+    assert_refused(&["--set", "road.iso_class=\"I\""], "unknown variant `I`");
+    assert_refused(
+        &["--set", "road.roughness=0"],
+        "road.roughness = 0: must be in (0, 0.1]",
+    );
+    assert_refused(&["--set", "step=1e-7"], "step = 0.0000001");
+    assert_refused(&["--speeds", "0.01"], "speeds = 0.01");
+    assert_refused(&["--realizations", "100000"], "road.realizations = 100000");
     assert_refused(&["--jobs", "0"], "--jobs");
-    assert_refused(&["--modes-m", "1000"], "--modes-m = 1000: must be 1 to 100");
-    assert_refused(&["--modes-n", "0"], "--modes-n = 0: must be 1 to 20");
     assert_refused(
-        &["--bridge", "fe", "--fe-nx", "24"],
-        "--fe-nx = 24: must be a multiple of 10 for the T-beam",
+        &["--set", "bridge.modes_m=1000"],
+        "bridge.modes_m = 1000: must be 1 to 100",
     );
-    assert_refused(&["--bridge", "fe", "--fe-nx", "4000"], "--fe-nx = 4000");
-    assert_refused(&["--span", "112.5 furlongs"], "is not a length");
+    assert_refused(
+        &["--set", "bridge.modes_n=0"],
+        "bridge.modes_n = 0: must be 1 to 20",
+    );
+    assert_refused(
+        &["--set", "bridge.kind=fe", "--set", "bridge.nx=24"],
+        "bridge.nx = 24: must be a multiple of 10 for the T-beam",
+    );
+    assert_refused(
+        &["--set", "bridge.kind=fe", "--set", "bridge.nx=4000"],
+        "bridge.nx = 4000",
+    );
+    assert_refused(
+        &["--set", "bridge.span=\"112.5 furlongs\""],
+        "is not a length",
+    );
+    assert_refused(
+        &["--vehicle", "tricycle"],
+        "vehicle.preset = \"tricycle\": not a preset",
+    );
+    assert_refused(
+        &["--set", "algorithm=\"newton\""],
+        "not a coupling algorithm",
+    );
     // Affordable options, far too many steps: refused by the cost estimate unless forced.
     assert_refused(
-        &["--step", "1e-5", "--realizations", "1000"],
+        &["--set", "step=1e-5", "--realizations", "1000"],
         "over the 1 h limit",
     );
 }
 
 #[test]
-fn lengths_take_units_and_the_help_shows_si_defaults() {
+fn the_help_states_the_precedence_and_set_takes_lengths_with_units() {
     let help = cosim().args(["study", "--help"]).output().unwrap();
     let help = String::from_utf8_lossy(&help.stdout);
     assert!(help.contains("a bare number is metres"), "{help}");
-    let config = bridge_study::StudyConfig::default();
-    // Each default the help states is the one used (a length as typed, or a number).
-    let default_of = |option: &str| -> String {
-        let at = help
-            .find(&format!("--{option} <"))
-            .unwrap_or_else(|| panic!("{option}"));
-        let rest = &help[at..];
-        let d = rest.find("Default: ").unwrap() + "Default: ".len();
-        rest[d..]
-            .split(|c: char| c.is_whitespace() || c == '(')
-            .next()
-            .unwrap()
-            .trim_end_matches('.')
-            .to_owned()
-    };
-    let length = |option: &str| bridge_study::units::parse_length(&default_of(option)).unwrap();
-    let number = |option: &str| default_of(option).parse::<f64>().unwrap();
-    let close = |a: f64, b: f64, what: &str| {
-        assert!((a / b - 1.0).abs() < 2e-3, "{what}: help {a}, used {b}")
-    };
-    close(length("span"), config.deck.a, "--span");
-    close(length("width"), config.deck.b, "--width");
-    close(length("thickness"), config.deck.h, "--thickness");
-    close(length("approach"), config.approach, "--approach");
-    close(
-        length("road-spacing"),
-        config.road.spacing,
-        "--road-spacing",
+    assert!(
+        help.contains("embedded defaults < study file < --set"),
+        "{help}"
     );
-    close(number("rho"), config.deck.rho, "--rho");
-    close(number("dx"), config.deck.dx, "--dx");
-    close(number("dy"), config.deck.dy, "--dy");
-    close(number("h-torsion"), config.deck.h_torsion, "--h-torsion");
-    assert_eq!(number("modes-m") as usize, config.deck.modes_m);
-    assert_eq!(number("modes-n") as usize, config.deck.modes_n);
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("s.toml");
+    std::fs::write(&file, "[bridge]\nkind = \"plate\"\nspan = \"100ft\"\n").unwrap();
+    let loaded = bridge_study::file::load(Some(&file), &["bridge.width=\"40ft\"".into()]).unwrap();
+    let deck = loaded.config.bridge.plate().unwrap();
+    assert_eq!((deck.a, deck.b), (100.0 * 0.3048, 40.0 * 0.3048));
 }
 
 /// The report says what was run (`--iso-class`, `--no-ssp`, `--no-side-studies`, version,
@@ -264,8 +267,8 @@ fn the_report_is_true_to_the_run_and_a_rerun_leaves_no_stale_files() {
     let stdout = study(&[
         "--speeds",
         "60",
-        "--iso-class",
-        "3",
+        "--set",
+        "road.iso_class=C",
         "--no-ssp",
         "--no-side-studies",
         "--couplings",
@@ -293,7 +296,7 @@ fn the_report_is_true_to_the_run_and_a_rerun_leaves_no_stale_files() {
     assert!(!html.contains("position of the first axle"));
     assert!(html.contains(&format!("bridge-cosim {}", env!("CARGO_PKG_VERSION"))));
     assert!(
-        html.contains("--iso-class 3 --no-ssp --no-side-studies"),
+        html.contains("--set road.iso_class=C --no-ssp --no-side-studies"),
         "command line"
     );
     assert!(html.contains(" UTC"), "date");
@@ -334,7 +337,7 @@ fn resonant_one_way_cases_are_flagged() {
 #[test]
 fn one_way_deck_response_is_the_plate_model_under_the_recorded_loads() {
     use bridge_plate_model::{MovingLoadSolver, Plate, PlateParams, PointLoad};
-    use bridge_study::config::HS20_WHEELS as WHEELS;
+    const WHEELS: usize = 6;
     use orchestrator::master::{self, MemoryRecorder, Options, Record};
     use orchestrator::ssp::{self, Value};
 
@@ -352,7 +355,13 @@ fn one_way_deck_response_is_the_plate_model_under_the_recorded_loads() {
             "--couplings",
             "one-way",
         ])
-        .args(["--approach", "10", "--no-side-studies", "--zeta", "0.03"])
+        .args([
+            "--approach",
+            "10",
+            "--no-side-studies",
+            "--set",
+            "bridge.zeta=0.03",
+        ])
         .arg("--out")
         .arg(out.path())
         .arg("--fmu-dir")
@@ -478,7 +487,15 @@ fn a_reduced_study_on_both_bridges_sets_plate_and_fe_side_by_side() {
 fn a_t_beam_mesh_off_the_members_is_refused_naming_the_option() {
     let out = tempfile::tempdir().unwrap();
     let done = cosim()
-        .args(["study", "--bridge", "fe", "--fe-nx", "24"])
+        .args([
+            "study",
+            "--bridge",
+            "fe",
+            "--set",
+            "bridge.kind=fe",
+            "--set",
+            "bridge.nx=24",
+        ])
         .arg("--out")
         .arg(out.path())
         .output()
@@ -486,7 +503,7 @@ fn a_t_beam_mesh_off_the_members_is_refused_naming_the_option() {
     assert_eq!(done.status.code(), Some(2));
     let stderr = String::from_utf8_lossy(&done.stderr);
     assert!(
-        stderr.contains("--fe-nx = 24: must be a multiple of 10"),
+        stderr.contains("bridge.nx = 24: must be a multiple of 10"),
         "{stderr}"
     );
 }

@@ -107,10 +107,14 @@ fn an_unknown_key_and_a_bad_value_are_named_by_file_and_line() {
     assert_file_refused(
         "[vehicle]\nkind = \"vehicle\"\npreset = \"bicycle\"\n",
         &[],
-        "my.toml:3: vehicle.preset = \"bicycle\": no such preset",
+        "my.toml:3: vehicle.preset = \"bicycle\": not a preset",
     );
     // A file value overridden on the command line is checked in the command line's words.
-    assert_file_refused("step = 0.001\n", &["--step", "1"], "--step = 1: must be in");
+    assert_file_refused(
+        "step = 0.001\n",
+        &["--set", "step=1"],
+        "step = 1: must be in",
+    );
 }
 
 #[test]
@@ -132,8 +136,8 @@ fn the_command_line_overrides_the_study_file() {
             file.to_str().unwrap(),
             "--speeds",
             "60",
-            "--zeta",
-            "0.03",
+            "--set",
+            "bridge.zeta=0.03",
             "--no-side-studies",
         ],
     );

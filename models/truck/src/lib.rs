@@ -23,7 +23,7 @@
 //! Module map: [`params`] data and parameter table; [`kinematics`] coordinates, pivot
 //! constraint, deflections; [`system`] equations of motion and matrices; [`friction`] the
 //! leaf-spring friction law; [`integrator`] the stepper; [`modes`] natural modes; [`truck`]
-//! state and outputs; [`crossing`] one run along a road reduced to peak forces (tables 2–5).
+//! state and outputs; `seam` the truck as a `vehicle_api::VehicleModel`; [`crossing`] one run along a road reduced to peak forces (tables 2–5).
 #![forbid(unsafe_code)]
 
 pub mod crossing;
@@ -33,6 +33,7 @@ pub mod integrator;
 pub mod kinematics;
 pub mod modes;
 pub mod params;
+mod seam;
 pub mod system;
 pub mod truck;
 

@@ -37,6 +37,8 @@ pub struct Truck {
     contact: [f64; 6],
     time: f64,
     dt_max: f64,
+    /// Tire forces at rest on the flat road ([`Truck::static_tire_forces`]).
+    static_loads: [f64; 6],
 }
 
 /// What a serialized [`Truck`] holds: everything that is not derived from the parameters.
@@ -86,12 +88,18 @@ fn check_contact(contact: &[f64; 6]) -> Result<(), TruckError> {
 
 impl Truck {
     /// Validates `params` and builds the truck at rest in static equilibrium on a flat
-    /// contact surface at elevation 0.
+    /// contact surface at elevation 0 (or unloaded, as `params.start` says; the equilibrium
+    /// must exist either way).
     pub fn new(params: TruckParams) -> Result<Self, TruckError> {
         params.validate()?;
         let sys = System::new(&params);
         let omega = max_omega(&sys.mass, &sys.stiffness_stuck());
         let dt_max = params.max_substep.min(MAX_OMEGA_H / omega);
+        // The statics on the flat road exist whatever the start state (or the truck is refused).
+        let mut rest = StateVec::zeros();
+        rest.fixed_rows_mut::<NDOF>(0)
+            .copy_from(&sys.static_solution(&[0.0; 6])?);
+        let static_loads = sys.tire_forces(&rest, &[0.0; 6]);
         let mut truck = Self {
             params,
             sys,
@@ -99,6 +107,7 @@ impl Truck {
             contact: [0.0; 6],
             time: 0.0,
             dt_max,
+            static_loads,
         };
         truck.settle([0.0; 6])?;
         Ok(truck)
@@ -124,6 +133,12 @@ impl Truck {
         }
         self.contact = contact;
         Ok(())
+    }
+
+    /// Tire forces (N) at rest in static equilibrium on the flat road at elevation 0, friction
+    /// not acting (the statics of [`Truck::settle`]), whatever the state and `params.start`.
+    pub fn static_tire_forces(&self) -> [f64; 6] {
+        self.static_loads
     }
 
     /// Contact positions `(x, y)` (m) of wheels 1..6 at time `t`: the steer axle at

@@ -955,3 +955,44 @@ fn tire_force_rates_are_the_derivative_of_the_tire_forces() {
         );
     }
 }
+
+#[test]
+fn the_vehicle_seam_gives_the_trucks_own_numbers() {
+    use vehicle_api::{Ground, Side, VehicleModel};
+    let truck = Truck::new(TruckParams {
+        speed: 20.0,
+        x0: 3.0,
+        y0: 0.4,
+        ..TruckParams::default()
+    })
+    .unwrap();
+    assert_eq!(truck.static_wheel_loads(), truck.tire_forces().to_vec());
+    let weight = VehicleModel::weight(&truck);
+    assert!((truck.static_wheel_loads().iter().sum::<f64>() - weight).abs() < 1e-9 * weight);
+    assert_eq!(truck.axle_loads().len(), 3);
+    let wheels = truck.wheels();
+    assert_eq!(
+        (wheels.len(), wheels[5].axle, wheels[5].side),
+        (6, 2, Side::Right)
+    );
+    let (x, y) = truck.wheel_positions(0.7);
+    let (mut xs, mut ys) = ([0.0; 6], [0.0; 6]);
+    VehicleModel::wheel_positions(&truck, 0.7, &mut xs, &mut ys);
+    assert_eq!((xs, ys), (x, y));
+    for (i, w) in wheels.iter().enumerate() {
+        assert!((3.0 + 20.0 * 0.7 - w.behind - x[i]).abs() < 1e-9);
+        assert!((0.4 + w.lateral - y[i]).abs() < 1e-12);
+    }
+    let freqs = VehicleModel::natural_frequencies(&truck);
+    assert_eq!(freqs.len(), 11);
+    assert!((freqs[0] - 0.743).abs() < 1e-3, "{freqs:?}");
+    let (road, rate) = ([0.002; 6], [0.01; 6]);
+    let (mut a, mut b) = (truck.clone(), truck.clone());
+    a.step_ramp(0.0, 1e-3, &road, &rate).unwrap();
+    VehicleModel::step_ramp(&mut b, 0.0, 1e-3, Ground::road(&road), Ground::road(&rate)).unwrap();
+    let mut f = [0.0; 6];
+    VehicleModel::tire_forces(&b, Ground::road(&road), &mut f);
+    assert_eq!(f, a.tire_forces_on(&road));
+    // The statics stay those of the flat road whatever the state.
+    assert_eq!(b.static_wheel_loads(), truck.static_wheel_loads());
+}

@@ -45,6 +45,24 @@ pub enum VehicleError {
         /// Its size (s).
         h: f64,
     },
+    /// One step would take more internal sub-steps than [`crate::MAX_SUBSTEPS`] (a huge
+    /// step): refused so that a call always returns.
+    #[error(
+        "step h = {h} s at t = {t} s needs {substeps} internal sub-steps of {substep} s, more \
+         than the limit MAX_SUBSTEPS = {limit} per step"
+    )]
+    TooManySubsteps {
+        /// Time of the step (s).
+        t: f64,
+        /// Its size (s).
+        h: f64,
+        /// Internal sub-step bound in force (s).
+        substep: f64,
+        /// Sub-steps the step would need (possibly infinite).
+        substeps: f64,
+        /// The limit.
+        limit: usize,
+    },
     /// The state became NaN or infinite.
     #[error("the vehicle's state diverged in the step from t = {t} s")]
     Diverged {

@@ -21,12 +21,14 @@
 //!
 //! Module map: [`params`] parameters and their checks; [`presets`] the vehicles of the
 //! literature as parameter sets; [`system`] the wheels, forces and equations of motion;
-//! [`vehicle`] state, stepping and outputs.
+//! [`vehicle`] state, stepping and outputs; `seam` the vehicle as a
+//! `vehicle_api::VehicleModel`.
 #![forbid(unsafe_code)]
 
 mod error;
 pub mod params;
 pub mod presets;
+mod seam;
 pub mod system;
 pub mod vehicle;
 
@@ -34,4 +36,4 @@ pub use error::VehicleError;
 pub use params::{AXLES, G, VehicleParams, WHEELS};
 pub use presets::Preset;
 pub use system::{COORDINATE_NAMES, COORDINATES};
-pub use vehicle::Vehicle;
+pub use vehicle::{MAX_SUBSTEPS, Vehicle};

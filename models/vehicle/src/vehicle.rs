@@ -5,7 +5,8 @@
 //! 0.5`, damping rate × h ≤ 1, both bounds by Gershgorin's theorem), so the result does not
 //! depend on how a caller chops time into multiples of `h_max`. The contact non-smoothness
 //! (a kink in `max(0, ·)` when a tire lifts off) lowers the observed order, not convergence.
-//! `step` does not allocate. `Vehicle` is `Clone` and serde-serializable (an FMU state).
+//! `step` does not allocate and takes at most [`MAX_SUBSTEPS`] sub-steps (a larger step is
+//! refused with [`VehicleError::TooManySubsteps`]). `Vehicle` is `Clone` and serde-serializable (an FMU state).
 
 use crate::VehicleError;
 use crate::params::{VehicleParams, WHEELS};
@@ -19,10 +20,21 @@ const MAX_DAMP_H: f64 = 1.0;
 /// Sub-step bound when the vehicle is slow (s).
 const MAX_SUBSTEP: f64 = 1e-3;
 
-/// Number of equal sub-steps for a step `h` with bound `h_max`.
-fn substeps(h: f64, h_max: f64) -> usize {
+/// Most internal sub-steps one step may take: 1000 s of simulated time at the 1 ms bound, a
+/// fraction of a second of work. A larger step (h = 1e6, 1e300) is refused rather than run
+/// for hours, or for ever.
+pub const MAX_SUBSTEPS: usize = 1_000_000;
+
+/// Number of equal sub-steps for a step `h` with bound `h_max`, or the (possibly infinite)
+/// count when it exceeds [`MAX_SUBSTEPS`].
+fn substeps(h: f64, h_max: f64) -> Result<usize, f64> {
     // The relative slack keeps h = 4·h_max from rounding up to 5 sub-steps.
-    ((h / h_max) * (1.0 - 1e-12)).ceil().max(1.0) as usize
+    let n = ((h / h_max) * (1.0 - 1e-12)).ceil().max(1.0);
+    if n <= MAX_SUBSTEPS as f64 {
+        Ok(n as usize)
+    } else {
+        Err(n)
+    }
 }
 
 /// A rigid-body vehicle on its wheels.
@@ -88,6 +100,32 @@ fn rk4(sys: &System, y: &mut State, r: &[f64; WHEELS], dt: f64) {
     let k2 = sys.derivative(&(*y + k1 * (0.5 * dt)), r);
     let k3 = sys.derivative(&(*y + k2 * (0.5 * dt)), r);
     let k4 = sys.derivative(&(*y + k3 * dt), r);
+    *y += (k1 + (k2 + k3) * 2.0 + k4) * (dt / 6.0);
+}
+
+/// The contact `r0 + rate·s` at offset `s` into the step.
+fn ramp(r0: &[f64; WHEELS], rate: &[f64; WHEELS], s: f64) -> [f64; WHEELS] {
+    std::array::from_fn(|i| r0[i] + rate[i] * s)
+}
+
+/// One RK4 step from offset `s` with the contact moving linearly, each stage on its own.
+fn rk4_ramp(
+    sys: &System,
+    y: &mut State,
+    r0: &[f64; WHEELS],
+    rate: &[f64; WHEELS],
+    s: f64,
+    dt: f64,
+) {
+    let (ra, rb, rc) = (
+        ramp(r0, rate, s),
+        ramp(r0, rate, s + 0.5 * dt),
+        ramp(r0, rate, s + dt),
+    );
+    let k1 = sys.derivative(y, &ra);
+    let k2 = sys.derivative(&(*y + k1 * (0.5 * dt)), &rb);
+    let k3 = sys.derivative(&(*y + k2 * (0.5 * dt)), &rb);
+    let k4 = sys.derivative(&(*y + k3 * dt), &rc);
     *y += (k1 + (k2 + k3) * 2.0 + k4) * (dt / 6.0);
 }
 
@@ -163,17 +201,63 @@ impl Vehicle {
             return Err(VehicleError::InvalidStep { t, h });
         }
         check_contact(contact)?;
-        let n = substeps(h, self.dt_max);
+        let n = self.substeps(t, h)?;
         let dt = h / n as f64;
         let mut y = self.y;
         for _ in 0..n {
             rk4(&self.sys, &mut y, contact, dt);
         }
+        self.accept(t, h, y, *contact)
+    }
+
+    /// [`Vehicle::step`] with the contact elevations moving linearly over the step, `contact +
+    /// rate·s` at `s` into it (m, m/s): an interpolated input. The same sub-step grid; each
+    /// Runge–Kutta stage sees the contact of its own time (the tire damper sees the wheel's
+    /// velocity only, as in [`Vehicle::step`]), and the contact at the end is `contact +
+    /// rate·h`. On error the state is unchanged.
+    ///
+    /// # Errors
+    /// As [`Vehicle::step`], and a non-finite contact at the end of the step.
+    pub fn step_ramp(
+        &mut self,
+        t: f64,
+        h: f64,
+        contact: &[f64; WHEELS],
+        rate: &[f64; WHEELS],
+    ) -> Result<(), VehicleError> {
+        if !(h > 0.0 && h.is_finite()) {
+            return Err(VehicleError::InvalidStep { t, h });
+        }
+        let end = ramp(contact, rate, h);
+        check_contact(contact)?;
+        check_contact(&end)?;
+        let n = self.substeps(t, h)?;
+        let dt = h / n as f64;
+        let mut y = self.y;
+        for j in 0..n {
+            rk4_ramp(&self.sys, &mut y, contact, rate, j as f64 * dt, dt);
+        }
+        self.accept(t, h, y, end)
+    }
+
+    /// The sub-steps of a step `h` at `t`, or the error of one that would take too many.
+    fn substeps(&self, t: f64, h: f64) -> Result<usize, VehicleError> {
+        substeps(h, self.dt_max).map_err(|substeps| VehicleError::TooManySubsteps {
+            t,
+            h,
+            substep: self.dt_max,
+            substeps,
+            limit: MAX_SUBSTEPS,
+        })
+    }
+
+    /// Takes the state `y` reached from `t` over `h` on the contact `end`, unless it diverged.
+    fn accept(&mut self, t: f64, h: f64, y: State, end: [f64; WHEELS]) -> Result<(), VehicleError> {
         if y.iter().any(|v| !v.is_finite()) {
             return Err(VehicleError::Diverged { t });
         }
         self.y = y;
-        self.contact = *contact;
+        self.contact = end;
         self.time = t + h;
         Ok(())
     }
@@ -202,6 +286,13 @@ impl Vehicle {
     /// of a contact surface set since the last step).
     pub fn tire_forces_on(&self, contact: &[f64; WHEELS]) -> [f64; WHEELS] {
         self.forces(&self.y, contact).map(|w| w.f_tire)
+    }
+
+    /// Tire forces (N) at rest in static equilibrium on the flat road at elevation 0, whatever
+    /// the state; 0 for unused wheels.
+    pub fn static_tire_forces(&self) -> [f64; WHEELS] {
+        self.forces(&self.reference, &[0.0; WHEELS])
+            .map(|w| w.f_tire)
     }
 
     /// Suspension forces (N, compression +, static preload included).

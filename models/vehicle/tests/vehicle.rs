@@ -338,3 +338,93 @@ fn committed_preset_files_are_up_to_date() {
         );
     }
 }
+
+#[test]
+fn a_step_that_would_never_end_is_refused_and_leaves_the_state() {
+    let mut v = Vehicle::new(Preset::Class9.params()).unwrap();
+    for h in [1e6, 1e300] {
+        let before = v.clone();
+        let err = v.step(0.0, h, &[0.0; WHEELS]).unwrap_err();
+        assert!(
+            matches!(err, vehicle_model::VehicleError::TooManySubsteps { limit, .. } if limit == vehicle_model::MAX_SUBSTEPS),
+            "{err}"
+        );
+        assert!(err.to_string().contains("MAX_SUBSTEPS"), "{err}");
+        assert_eq!(v.coordinates(), before.coordinates());
+        assert_eq!(v.time(), before.time());
+        assert!(v.step_ramp(0.0, h, &[0.0; WHEELS], &[0.0; WHEELS]).is_err());
+    }
+    // The largest step allowed still runs: a million sub-steps of the bound.
+    let h = v.substep() * vehicle_model::MAX_SUBSTEPS as f64;
+    assert!(v.clone().step(0.0, h * 0.999, &[0.0; WHEELS]).is_ok());
+}
+
+#[test]
+fn a_ramp_of_zero_rate_is_the_hold_and_a_ramp_reaches_its_end() {
+    let p = Preset::HalfCar.params();
+    let (mut hold, mut ramp) = (Vehicle::new(p.clone()).unwrap(), Vehicle::new(p).unwrap());
+    let r = [0.004; WHEELS];
+    hold.step(0.0, 1e-2, &r).unwrap();
+    ramp.step_ramp(0.0, 1e-2, &r, &[0.0; WHEELS]).unwrap();
+    assert_eq!(hold.coordinates(), ramp.coordinates());
+    // A slow ramp from 0 to 4 mm over 5 s ends near the static state on 4 mm.
+    let mut slow = Vehicle::new(Preset::HalfCar.params()).unwrap();
+    for s in 0..500 {
+        let t = s as f64 * 1e-2;
+        let c = [0.004 * t / 5.0; WHEELS];
+        slow.step_ramp(t, 1e-2, &c, &[0.004 / 5.0; WHEELS]).unwrap();
+    }
+    let mut settled = Vehicle::new(Preset::HalfCar.params()).unwrap();
+    settled.settle([0.004; WHEELS]).unwrap();
+    assert_relative_eq!(
+        slow.coordinates()[0],
+        settled.coordinates()[0],
+        epsilon = 1e-4
+    );
+}
+
+#[test]
+fn the_vehicle_seam_gives_the_vehicles_own_numbers() {
+    use vehicle_api::{Ground, VehicleModel};
+    for preset in Preset::ALL {
+        let v = Vehicle::new(preset.params()).unwrap();
+        let n = 2 * v.params().axles;
+        assert_eq!(VehicleModel::wheel_count(&v), n);
+        let loads = v.static_wheel_loads();
+        assert_eq!(loads, v.tire_forces()[..n].to_vec(), "{preset:?}");
+        assert_relative_eq!(
+            loads.iter().sum::<f64>(),
+            VehicleModel::weight(&v),
+            max_relative = 1e-9
+        );
+        assert_relative_eq!(
+            VehicleModel::weight(&v),
+            VehicleModel::mass(&v) * G,
+            max_relative = 1e-12
+        );
+        let (x, y) = v.wheel_positions(1.5);
+        let (mut xs, mut ys) = (vec![0.0; n], vec![0.0; n]);
+        VehicleModel::wheel_positions(&v, 1.5, &mut xs, &mut ys);
+        assert_eq!((xs, ys), (x[..n].to_vec(), y[..n].to_vec()));
+        // The layout's default positions agree with the vehicle's own.
+        for (i, w) in v.wheels().iter().enumerate() {
+            assert_relative_eq!(
+                v.params().x0 - w.behind,
+                x[i] - 1.5 * v.params().speed,
+                epsilon = 1e-9
+            );
+            assert_relative_eq!(v.params().y0 + w.lateral, y[i]);
+        }
+        let road = [0.003; WHEELS];
+        let (mut a, mut b) = (v.clone(), v.clone());
+        a.step(0.0, 1e-3, &road).unwrap();
+        VehicleModel::step(&mut b, 0.0, 1e-3, Ground::road(&road)).unwrap();
+        let mut f = vec![0.0; n];
+        VehicleModel::tire_forces(&b, Ground::road(&road), &mut f);
+        assert_eq!(f, a.tire_forces()[..n].to_vec());
+        assert_eq!(
+            VehicleModel::natural_frequencies(&v),
+            v.natural_frequencies()
+        );
+    }
+}

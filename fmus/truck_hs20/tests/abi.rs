@@ -127,7 +127,7 @@ fn generated_description_is_legal_and_complete() {
         let real = var.real.as_ref().unwrap();
         assert_eq!(
             real.start,
-            Some((field.get)(&defaults.params)),
+            Some((field.get)(&defaults.kind.params)),
             "{}",
             field.name
         );

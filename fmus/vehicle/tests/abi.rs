@@ -142,3 +142,20 @@ fn fmu_state_rollback_and_serialization_continue_bit_identically() {
     assert!(spread > 10.0, "F_tire[1] varies by {spread} N");
     FMU.free(b);
 }
+
+#[test]
+fn huge_steps_are_refused_naming_the_limit_and_the_call_returns() {
+    let master = FMU.master();
+    for h in [1e6, 1e300] {
+        let c = master.instantiate();
+        set_params(c, &Preset::Class9.params());
+        FMU.initialize(c);
+        assert_eq!(FMU.do_step(c, 0.0, h), fmi2Error, "h = {h}");
+        let message = master.last_message();
+        assert!(
+            message.contains("MAX_SUBSTEPS = 1000000") && message.contains(&format!("{h}")),
+            "{message}"
+        );
+        FMU.free(c);
+    }
+}

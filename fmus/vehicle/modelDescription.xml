@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="vehicle" guid="{2c4ce478-9929-0419-9f65-e2e227a1d279}" description="Rigid-body road vehicle with 1 to 5 axles: body bounce, pitch and roll, wheel masses, suspensions and tires that can lift off" version="0.1.0" generationTool="bridge-cosim fmi2-export" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="vehicle" guid="{3e5cf0fc-f407-ff8a-72d3-0db62ef1771c}" description="Rigid-body road vehicle with 1 to 5 axles: body bounce, pitch and roll, wheel masses, suspensions and tires that can lift off" version="0.1.0" generationTool="bridge-cosim fmi2-export" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="vehicle" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="N">
@@ -384,6 +384,24 @@
     </ScalarVariable>
     <ScalarVariable name="a_body" valueReference="115" description="Body vertical acceleration at its centre of mass (up): the drive-by signal" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="group[1]" valueReference="116" description="Load-equalizing group of the axle, 0..5: consecutive axles with the same nonzero number share their load through equalizers on each side (a tandem or tridem); 0 = on its own suspension" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="group[2]" valueReference="117" description="Load-equalizing group of the axle, 0..5: consecutive axles with the same nonzero number share their load through equalizers on each side (a tandem or tridem); 0 = on its own suspension" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="group[3]" valueReference="118" description="Load-equalizing group of the axle, 0..5: consecutive axles with the same nonzero number share their load through equalizers on each side (a tandem or tridem); 0 = on its own suspension" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="group[4]" valueReference="119" description="Load-equalizing group of the axle, 0..5: consecutive axles with the same nonzero number share their load through equalizers on each side (a tandem or tridem); 0 = on its own suspension" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="group[5]" valueReference="120" description="Load-equalizing group of the axle, 0..5: consecutive axles with the same nonzero number share their load through equalizers on each side (a tandem or tridem); 0 = on its own suspension" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="m_equalizer" valueReference="121" description="Inertia of each equalizer reduced to its suspension mounts, I/l^2 (read only when an axle group exists)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="30"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

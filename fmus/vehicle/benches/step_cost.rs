@@ -30,7 +30,7 @@ fn main() {
         let master = fmu.master();
         let c = master.instantiate();
         for (name, v) in p.fmi_values() {
-            if name == "axles" {
+            if vehicle_model::VehicleParams::is_integer(&name) {
                 assert_eq!(fmu.set_integer(c, &name, v as i32), fmi2OK);
             } else {
                 fmu.set_by_name(c, &[name.as_str()], &[v]);

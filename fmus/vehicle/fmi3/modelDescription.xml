@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="vehicle" instantiationToken="{26af12e1-c399-b525-c8af-09884191d7f9}" description="Rigid-body road vehicle with 1 to 5 axles: body bounce, pitch and roll, wheel masses, suspensions and tires that can lift off" version="0.1.0" generationTool="bridge-cosim fmi3-export" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="vehicle" instantiationToken="{39c23218-cd18-39b8-156e-420c0ffe30e9}" description="Rigid-body road vehicle with 1 to 5 axles: body bounce, pitch and roll, wheel masses, suspensions and tires that can lift off" version="0.1.0" generationTool="bridge-cosim fmi3-export" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="vehicle" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
     <Unit name="N">
@@ -156,7 +156,13 @@
     <Float64 name="z_wheel[9]" valueReference="113" description="Wheel elevation from static equilibrium (up; the contact point for a rigid tire, the node for a massless axle)" causality="output" variability="continuous" initial="calculated" unit="m"/>
     <Float64 name="z_wheel[10]" valueReference="114" description="Wheel elevation from static equilibrium (up; the contact point for a rigid tire, the node for a massless axle)" causality="output" variability="continuous" initial="calculated" unit="m"/>
     <Float64 name="a_body" valueReference="115" description="Body vertical acceleration at its centre of mass (up): the drive-by signal" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="time" valueReference="116" description="Simulation time (the independent variable)" causality="independent" variability="continuous" unit="s"/>
+    <Int32 name="group[1]" valueReference="116" description="Load-equalizing group of the axle, 0..5: consecutive axles with the same nonzero number share their load through equalizers on each side (a tandem or tridem); 0 = on its own suspension" causality="parameter" variability="fixed" initial="exact" start="0"/>
+    <Int32 name="group[2]" valueReference="117" description="Load-equalizing group of the axle, 0..5: consecutive axles with the same nonzero number share their load through equalizers on each side (a tandem or tridem); 0 = on its own suspension" causality="parameter" variability="fixed" initial="exact" start="0"/>
+    <Int32 name="group[3]" valueReference="118" description="Load-equalizing group of the axle, 0..5: consecutive axles with the same nonzero number share their load through equalizers on each side (a tandem or tridem); 0 = on its own suspension" causality="parameter" variability="fixed" initial="exact" start="0"/>
+    <Int32 name="group[4]" valueReference="119" description="Load-equalizing group of the axle, 0..5: consecutive axles with the same nonzero number share their load through equalizers on each side (a tandem or tridem); 0 = on its own suspension" causality="parameter" variability="fixed" initial="exact" start="0"/>
+    <Int32 name="group[5]" valueReference="120" description="Load-equalizing group of the axle, 0..5: consecutive axles with the same nonzero number share their load through equalizers on each side (a tandem or tridem); 0 = on its own suspension" causality="parameter" variability="fixed" initial="exact" start="0"/>
+    <Float64 name="m_equalizer" valueReference="121" description="Inertia of each equalizer reduced to its suspension mounts, I/l^2 (read only when an axle group exists)" causality="parameter" variability="fixed" initial="exact" unit="kg" start="30"/>
+    <Float64 name="time" valueReference="122" description="Simulation time (the independent variable)" causality="independent" variability="continuous" unit="s"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="62"/>

@@ -30,6 +30,9 @@ pub struct RigidVehicle {
 /// The `vehicle` unit.
 pub type VehicleUnit = Unit<RigidVehicle>;
 
+/// Description of `group[k]`.
+const GROUP: &str = "Load-equalizing group of the axle, 0..5: consecutive axles with the same nonzero number share their load through equalizers on each side (a tandem or tridem); 0 = on its own suspension";
+
 /// Descriptions of the body coordinates, in the order of [`COORDINATE_NAMES`].
 const BODY: [(&str, &str); 3] = [
     (
@@ -88,6 +91,13 @@ impl VehicleKind for RigidVehicle {
         table
             .outputs("z_wheel", WHEELS, "m", "Wheel elevation from static equilibrium (up; the contact point for a rigid tire, the node for a massless axle)", |m, i| m.kind.coordinates[3 + i])
             .output("a_body", "m/s2", "Body vertical acceleration at its centre of mass (up): the drive-by signal", |m, _| m.kind.a_body)
+            // Appended after the outputs so that every earlier value reference stays.
+            .integer_parameter("group[1]", GROUP, |m, _| m.kind.params.group[0], |m, _, v| m.kind.params.group[0] = v)
+            .integer_parameter("group[2]", GROUP, |m, _| m.kind.params.group[1], |m, _, v| m.kind.params.group[1] = v)
+            .integer_parameter("group[3]", GROUP, |m, _| m.kind.params.group[2], |m, _, v| m.kind.params.group[2] = v)
+            .integer_parameter("group[4]", GROUP, |m, _| m.kind.params.group[3], |m, _, v| m.kind.params.group[3] = v)
+            .integer_parameter("group[5]", GROUP, |m, _| m.kind.params.group[4], |m, _, v| m.kind.params.group[4] = v)
+            .parameter("m_equalizer", "kg", "Inertia of each equalizer reduced to its suspension mounts, I/l^2 (read only when an axle group exists)", |m, _| m.kind.params.m_equalizer, |m, _, v| m.kind.params.m_equalizer = v)
     }
 
     fn build(&self) -> Result<Vehicle, ModelError> {

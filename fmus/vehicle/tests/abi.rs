@@ -18,7 +18,7 @@ fn vrs(prefix: &str) -> Vec<u32> {
 /// Sets every parameter of `p` through FMI.
 fn set_params(c: fmi2Component, p: &VehicleParams) {
     for (name, v) in p.fmi_values() {
-        if name == "axles" {
+        if VehicleParams::is_integer(&name) {
             assert_eq!(FMU.set_integer(c, &name, v as i32), fmi2OK);
         } else {
             FMU.set_by_name(c, &[name.as_str()], &[v]);

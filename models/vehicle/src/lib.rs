@@ -3,7 +3,8 @@
 //! One rigid body (bounce, pitch, roll about its centre of mass) stands on its wheels through
 //! per-wheel suspensions (spring and viscous damper) and tires (spring and damper, point
 //! contact, lift-off). Each axle's unsprung mass is split equally between its two wheels,
-//! which move vertically on their own (independent suspension); an axle of mass 0 puts
+//! which move vertically on their own (independent suspension, or, for consecutive axles of
+//! one `group`, hung from load-equalizing rockers on each side); an axle of mass 0 puts
 //! suspension and tire in series between the body and the road. The model is the classical
 //! vehicle of the vehicle–bridge interaction literature, from the single moving sprung mass
 //! (one axle, no unsprung mass, rigid tire) to a five-axle tractor–semitrailer taken as one

@@ -47,6 +47,25 @@ pub struct VehicleParams {
     pub x0: f64,
     /// Lateral offset of the vehicle's centre line (m, left +).
     pub y0: f64,
+    /// Load-equalizing group of each axle: consecutive axles with the same nonzero number
+    /// share their load through equalizers on each side (a tandem or tridem); 0: the axle is
+    /// on its own suspension.
+    #[serde(default)]
+    pub group: [i32; AXLES],
+    /// Inertia of each equalizer reduced to its suspension mounts, `I/ℓ²` (kg); read only when
+    /// a group exists.
+    #[serde(default = "default_m_equalizer")]
+    pub m_equalizer: f64,
+}
+
+/// Default [`VehicleParams::m_equalizer`] (kg): a 25 kg cast rocker 0.5 m long pivoted at its
+/// centre, the leaf springs' ends at its tips, each axle at a spring's middle, so an axle's
+/// mount moves `ℓ = L/4` per radian: `I/ℓ² = (25 · 0.5²/12) / 0.125² ≈ 33 kg`, rounded to 30
+/// (an estimate: the equalizer's mode lies far above the body's, its mass matters little).
+pub const DEFAULT_M_EQUALIZER: f64 = 30.0;
+
+fn default_m_equalizer() -> f64 {
+    DEFAULT_M_EQUALIZER
 }
 
 impl Default for VehicleParams {
@@ -134,6 +153,7 @@ impl VehicleParams {
                 ));
             }
         }
+        self.validate_groups()?;
         if self.axles > 1
             && self.axle_x[..self.axles]
                 .iter()
@@ -148,8 +168,49 @@ impl VehicleParams {
         Ok(())
     }
 
-    /// Every parameter by its FMI name with its value (`axles` as a whole number), in the
-    /// order of the unit's table: what a parameter file or a system sets.
+    /// Groups are runs of at least two consecutive axles, numbered 0..=5, with an equalizer
+    /// mass > 0 if any.
+    fn validate_groups(&self) -> Result<(), VehicleError> {
+        let groups = &self.group[..self.axles];
+        for (k, &g) in groups.iter().enumerate() {
+            let name = format!("group[{}]", k + 1);
+            if !(0..=AXLES as i32).contains(&g) {
+                return Err(invalid(name, f64::from(g), "in 0..=5"));
+            }
+            if g == 0 {
+                continue;
+            }
+            let members: Vec<usize> = (0..self.axles).filter(|&j| groups[j] == g).collect();
+            if members.len() < 2 {
+                return Err(invalid(
+                    name,
+                    f64::from(g),
+                    "shared by at least two axles (a group of one has nothing to equalize with; 0 for none)",
+                ));
+            }
+            if members.windows(2).any(|w| w[1] != w[0] + 1) {
+                return Err(invalid(
+                    name,
+                    f64::from(g),
+                    "shared by consecutive axles only (equalizers join neighbours)",
+                ));
+            }
+        }
+        if groups.iter().any(|&g| g != 0)
+            && !(self.m_equalizer.is_finite() && self.m_equalizer > 0.0)
+        {
+            return Err(invalid(
+                "m_equalizer".into(),
+                self.m_equalizer,
+                "finite and > 0 when an axle group exists",
+            ));
+        }
+        Ok(())
+    }
+
+    /// Every parameter by its FMI name with its value (the Integers of
+    /// [`VehicleParams::is_integer`] as whole numbers), in the order of the unit's table: what
+    /// a parameter file or a system sets.
     pub fn fmi_values(&self) -> Vec<(String, f64)> {
         let mut out = vec![("axles".to_owned(), self.axles as f64)];
         for (name, v) in [
@@ -176,7 +237,17 @@ impl VehicleParams {
         for (name, v) in [("speed", self.speed), ("x0", self.x0), ("y0", self.y0)] {
             out.push((name.to_owned(), v));
         }
+        for (k, g) in self.group.iter().enumerate() {
+            out.push((format!("group[{}]", k + 1), f64::from(*g)));
+        }
+        out.push(("m_equalizer".to_owned(), self.m_equalizer));
         out
+    }
+
+    /// Whether the FMI parameter `name` is an Integer (`axles`, `group[k]`); the others are
+    /// Real.
+    pub fn is_integer(name: &str) -> bool {
+        name == "axles" || name.starts_with("group[")
     }
 
     /// The axle of wheel `i` (0-based) and the wheel's lateral arm (m, left +).

@@ -32,9 +32,12 @@ pub enum Preset {
     /// semitrailer locked at the fifth wheel, leaf-spring friction left out.
     Hs20Rigid,
     /// A five-axle tractor–semitrailer (FHWA class 9, "3S2") at the US federal limits
-    /// (23 CFR 658.17: 12 kip steer axle, 34 kip tandems, 80 kip gross); suspension and
-    /// tire rates typical of heavy trucks in the VBI literature (steel leaf suspensions
-    /// ≈ 1 MN/m, dual tires ≈ 3.5 MN/m per side); inertias estimated (see the code).
+    /// (23 CFR 658.17: 34 kip tandems, 80 kip gross; a 12 kip steer axle), both tandems on
+    /// load-equalizing suspensions; steer suspension and tire rates typical of heavy trucks
+    /// in the VBI literature (0.3 MN/m, dual tires 3.5 MN/m per side), drive and trailer
+    /// suspension rates derived so that the rigid body stands level on those loads (≈ 0.33
+    /// MN/m per wheel, an air suspension's); inertias estimated (see the code and
+    /// docs/vehicles.md).
     Class9,
 }
 
@@ -88,6 +91,8 @@ fn blank(axles: usize) -> VehicleParams {
         speed: 0.0,
         x0: 0.0,
         y0: 0.0,
+        group: [0; AXLES],
+        m_equalizer: crate::params::DEFAULT_M_EQUALIZER,
     }
 }
 
@@ -194,13 +199,28 @@ fn class9() -> VehicleParams {
     // radius of gyration of 0.9 m.
     p.i_pitch = p.m_body * 16.8 * 16.8 / 12.0;
     p.i_roll = p.m_body * 0.9 * 0.9;
+    // The drive and the trailer tandem each on load-equalizing suspensions.
+    p.group = [0, 1, 1, 2, 2];
+    // A steel steer suspension and tire; the rigid body stands on three supports (steer and
+    // two tandems), statically indeterminate, so the drive and trailer suspension rates are
+    // those that keep the body level on the advertised loads (what the fifth wheel's
+    // articulation does in the real vehicle): ≈ 0.33 MN/m per wheel, an air suspension's.
+    let (ks_steer, kt_steer, kt) = (0.3e6, 0.875e6, 3.5e6);
+    let per_wheel = |k: usize| (0.5 * loads[k], 0.5 * (loads[k] - p.m_axle[k] * G));
+    let (tire, spring) = per_wheel(0);
+    let sag = spring / ks_steer + tire / kt_steer;
     for k in 0..5 {
         p.axle_x[k] = behind[k] - xc;
         p.track[k] = if k == 0 { 2.0 } else { 1.8 };
         let steer = k == 0;
-        p.k_susp[k] = if steer { 0.3e6 } else { 1.0e6 };
+        let (tire, spring) = per_wheel(k);
+        p.k_tire[k] = if steer { kt_steer } else { kt };
+        p.k_susp[k] = if steer {
+            ks_steer
+        } else {
+            spring / (sag - tire / kt)
+        };
         p.c_susp[k] = if steer { 5e3 } else { 10e3 };
-        p.k_tire[k] = if steer { 0.875e6 } else { 3.5e6 };
     }
     p.speed = 25.0;
     p
@@ -215,9 +235,9 @@ impl Preset {
             .params()
             .fmi_values()
             .into_iter()
-            .map(|(name, v)| match name.as_str() {
-                "axles" => format!("    <ssv:Parameter name=\"{name}\"><ssv:Integer value=\"{v}\"/></ssv:Parameter>"),
-                _ => format!("    <ssv:Parameter name=\"{name}\"><ssv:Real value=\"{v:?}\"/></ssv:Parameter>"),
+            .map(|(name, v)| match VehicleParams::is_integer(&name) {
+                true => format!("    <ssv:Parameter name=\"{name}\"><ssv:Integer value=\"{v}\"/></ssv:Parameter>"),
+                false => format!("    <ssv:Parameter name=\"{name}\"><ssv:Real value=\"{v:?}\"/></ssv:Parameter>"),
             })
             .collect();
         format!(

@@ -17,19 +17,65 @@
 //!
 //! `r` is the contact elevation (road up minus bridge deflection), held over a step, so a tire
 //! damper sees only the wheel's own velocity. With one axle the pitch is held at 0.
+//!
+//! **Load-equalizing axle groups.** Consecutive axles with the same nonzero `group` hang, on
+//! each side, from a chain of equalizers (the rockers of a four-spring tandem or tridem
+//! suspension) pivoted on the frame between them. Equalizer `e` between axles `k` and `k + 1`
+//! has one coordinate `η_e` (m), the fall of axle `k`'s suspension mount and the rise of axle
+//! `k + 1`'s (equal lever arms): the mount of axle `k` stands at `z_p + η_{k−1} − η_k` (each
+//! `η` present only where its equalizer is). Virtual work gives the equalizer its equation,
+//! `m_eq η̈_e = F_s,k+1 − F_s,k`, so at rest every suspension of a group carries the same force on each side, whatever the
+//! body's attitude or the road, and in motion the equalizer has its own mode. `m_eq` is the
+//! equalizer's inertia reduced to the mounts (`I/ℓ²`); its coupling with the body's pitch
+//! (the rocker turns with the frame) is left out, a term of order `I/I_pitch`.
 
 use crate::VehicleError;
-use crate::params::{G, VehicleParams, WHEELS};
+use crate::params::{AXLES, G, VehicleParams, WHEELS};
 use nalgebra::{SMatrix, SVector};
 
-/// Number of coordinates: bounce, pitch, roll and one per wheel.
+/// Number of reported coordinates: bounce, pitch, roll and one per wheel.
 pub const COORDINATES: usize = 3 + WHEELS;
+/// Most equalizers: one between each pair of neighbouring axles, on each side. Equalizer
+/// `side·(AXLES − 1) + k` (side 0 left) joins axles `k` and `k + 1`.
+pub const EQUALIZERS: usize = 2 * (AXLES - 1);
+/// Number of generalized coordinates: the reported ones, then one per equalizer.
+pub(crate) const DOFS: usize = COORDINATES + EQUALIZERS;
 /// Names of the body coordinates (the wheels follow as `z_wheel[i]`).
 pub const COORDINATE_NAMES: [&str; 3] = ["z_body", "pitch", "roll"];
 /// The state: coordinates then velocities (a node wheel's velocity entry is unused).
-pub type State = SVector<f64, { 2 * COORDINATES }>;
+pub type State = SVector<f64, { 2 * DOFS }>;
 /// A matrix over the coordinates.
-pub type Matrix = SMatrix<f64, COORDINATES, COORDINATES>;
+pub type Matrix = SMatrix<f64, DOFS, DOFS>;
+
+/// How wheel `i`'s suspension mount moves with the coordinates: `Σ coefficient · q[dof]` over
+/// the first `len` entries (bounce, pitch, roll, then the equalizers it hangs from).
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Arm {
+    dofs: [usize; 5],
+    coefficients: [f64; 5],
+    len: usize,
+}
+
+impl Arm {
+    fn entries(&self) -> impl Iterator<Item = (usize, f64)> + '_ {
+        self.dofs[..self.len]
+            .iter()
+            .copied()
+            .zip(self.coefficients[..self.len].iter().copied())
+    }
+
+    /// `Σ coefficient · q[dof]`: the mount's elevation (or rate, with velocities).
+    fn dot(&self, q: &[f64]) -> f64 {
+        // The body's three terms first, in the order of an arm without equalizers.
+        let mut sum = self.coefficients[0] * q[self.dofs[0]]
+            + self.coefficients[1] * q[self.dofs[1]]
+            + self.coefficients[2] * q[self.dofs[2]];
+        for j in 3..self.len {
+            sum += self.coefficients[j] * q[self.dofs[j]];
+        }
+        sum
+    }
+}
 
 /// How a wheel is built (see the module documentation).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -59,8 +105,10 @@ pub(crate) struct WheelForces {
 pub(crate) struct System {
     pub(crate) p: VehicleParams,
     pub(crate) wheels: [Wheel; WHEELS],
-    /// Arm along (axle_x, 0 if pitch is held) and across (left +) of each wheel.
-    arms: [(f64, f64); WHEELS],
+    /// How each wheel's mount moves with the coordinates.
+    arms: [Arm; WHEELS],
+    /// Which equalizers exist ([`EQUALIZERS`]).
+    equalizers: [bool; EQUALIZERS],
     pitch_free: bool,
 }
 
@@ -86,14 +134,35 @@ impl System {
             }
         });
         let pitch_free = p.axles > 1;
+        let equalizers = std::array::from_fn(|e| {
+            let k = e % (AXLES - 1);
+            k + 1 < p.axles && p.group[k] != 0 && p.group[k] == p.group[k + 1]
+        });
         let arms = std::array::from_fn(|i| {
             let (k, s) = p.wheel_arm(i);
-            (if pitch_free { p.axle_x[k] } else { 0.0 }, s)
+            let a = if pitch_free { p.axle_x[k] } else { 0.0 };
+            let mut arm = Arm {
+                dofs: [0, 1, 2, 0, 0],
+                coefficients: [1.0, -a, s, 0.0, 0.0],
+                len: 3,
+            };
+            let side = (i % 2) * (AXLES - 1);
+            // The equalizer ahead lifts this mount, the one behind lowers it.
+            let links = [(k.checked_sub(1), 1.0), (Some(k), -1.0)];
+            for (pair, sign) in links {
+                if let Some(j) = pair.filter(|&j| j < AXLES - 1 && equalizers[side + j]) {
+                    arm.dofs[arm.len] = COORDINATES + side + j;
+                    arm.coefficients[arm.len] = sign;
+                    arm.len += 1;
+                }
+            }
+            arm
         });
         Self {
             p: p.clone(),
             wheels,
             arms,
+            equalizers,
             pitch_free,
         }
     }
@@ -105,6 +174,8 @@ impl System {
             1 if self.pitch_free => self.p.i_pitch,
             1 => 0.0,
             2 => self.p.i_roll,
+            COORDINATES.. if self.equalizers[j - COORDINATES] => self.p.m_equalizer,
+            COORDINATES.. => 0.0,
             _ => match self.wheels[j - 3] {
                 Wheel::Mass { m } => m,
                 _ => 0.0,
@@ -112,15 +183,9 @@ impl System {
         }
     }
 
-    /// `e_i`: the body point above wheel `i` is `e_i · (z, θ, φ)`.
-    fn arm(&self, i: usize) -> [f64; 3] {
-        let (a, s) = self.arms[i];
-        [1.0, -a, s]
-    }
-
+    /// The elevation of wheel `i`'s suspension mount (or its rate, from velocities).
     fn body_point(&self, i: usize, q: &[f64]) -> f64 {
-        let e = self.arm(i);
-        e[0] * q[0] + e[1] * q[1] + e[2] * q[2]
+        self.arms[i].dot(q)
     }
 
     /// Forces of wheel `i` with coordinates `q`, velocities `v` and contact elevation `r`.
@@ -188,32 +253,32 @@ impl System {
 
     /// Time derivative of the state with contact elevations `r` held.
     pub(crate) fn derivative(&self, y: &State, r: &[f64; WHEELS]) -> State {
-        let (q, v) = (&y.as_slice()[..COORDINATES], &y.as_slice()[COORDINATES..]);
+        let (q, v) = (&y.as_slice()[..DOFS], &y.as_slice()[DOFS..]);
         let mut dy = State::zeros();
-        let mut body = [-self.p.m_body * G, 0.0, 0.0];
+        let mut body = [0.0; DOFS];
+        body[0] = -self.p.m_body * G;
         for i in 0..WHEELS {
             if self.wheels[i] == Wheel::Unused {
                 continue;
             }
             let w = self.wheel(i, q, v, r[i]);
-            let e = self.arm(i);
-            for (b, e) in body.iter_mut().zip(e) {
-                *b += e * w.f_susp;
+            for (j, e) in self.arms[i].entries() {
+                body[j] += e * w.f_susp;
             }
             match self.wheels[i] {
                 Wheel::Mass { m } => {
                     dy[3 + i] = v[3 + i];
-                    dy[COORDINATES + 3 + i] = (w.f_tire - w.f_susp) / m - G;
+                    dy[DOFS + 3 + i] = (w.f_tire - w.f_susp) / m - G;
                 }
                 Wheel::Node => dy[3 + i] = w.rate,
                 _ => {}
             }
         }
-        for j in 0..3 {
+        for j in (0..3).chain(COORDINATES..DOFS) {
             let m = self.mass(j);
             if m > 0.0 {
                 dy[j] = v[j];
-                dy[COORDINATES + j] = body[j] / m;
+                dy[DOFS + j] = body[j] / m;
             }
         }
         dy
@@ -230,18 +295,19 @@ impl System {
         &self,
         r: &[f64; WHEELS],
         bare: bool,
-    ) -> (Matrix, Matrix, SVector<f64, COORDINATES>) {
+    ) -> (Matrix, Matrix, SVector<f64, DOFS>) {
         let p = &self.p;
         let (mut k, mut c) = (Matrix::zeros(), Matrix::zeros());
-        let mut b = SVector::<f64, COORDINATES>::zeros();
+        let mut b = SVector::<f64, DOFS>::zeros();
         b[0] = -p.m_body * G;
         for (i, &ri) in r.iter().enumerate() {
             let a = i / 2;
-            let e = self.arm(i);
+            let arm = self.arms[i];
+            let e: Vec<(usize, f64)> = arm.entries().collect();
             let (ks, cs, kt, ct) = (p.k_susp[a], p.c_susp[a], p.k_tire[a], p.c_tire[a]);
             let body = |kk: &mut Matrix, s: f64| {
-                for (x, ex) in e.iter().enumerate() {
-                    for (y, ey) in e.iter().enumerate() {
+                for &(x, ex) in &e {
+                    for &(y, ey) in &e {
                         kk[(x, y)] += s * ex * ey;
                     }
                 }
@@ -252,7 +318,7 @@ impl System {
                     let w = 3 + i;
                     for (kk, s, t) in [(&mut k, ks, kt), (&mut c, cs, ct)] {
                         body(kk, s);
-                        for (x, ex) in e.iter().enumerate() {
+                        for &(x, ex) in &e {
                             kk[(x, w)] -= s * ex;
                             kk[(w, x)] -= s * ex;
                         }
@@ -269,13 +335,13 @@ impl System {
                     };
                     body(&mut k, stiff);
                     body(&mut c, damp);
-                    for (x, ex) in e.iter().enumerate() {
+                    for &(x, ex) in &e {
                         b[x] += stiff * ri * ex;
                     }
                 }
             }
         }
-        for j in 0..COORDINATES {
+        for j in 0..DOFS {
             if self.mass(j) == 0.0 {
                 k[(j, j)] = 1.0;
                 b[j] = 0.0;
@@ -293,7 +359,7 @@ impl System {
             return Err(VehicleError::Singular);
         }
         let mut y = State::zeros();
-        y.fixed_rows_mut::<COORDINATES>(0).copy_from(&q);
+        y.fixed_rows_mut::<DOFS>(0).copy_from(&q);
         for i in 0..WHEELS {
             let a = i / 2;
             let zp = self.body_point(i, q.as_slice());
@@ -319,9 +385,40 @@ impl System {
         Ok(y)
     }
 
+    /// Mechanical energy (J) of state `y` on contact elevations `r`: kinetic, springs, tires
+    /// (a lifted tire stores nothing) and gravity, from the unloaded springs. Conserved by the
+    /// undamped vehicle on a held contact; dampers only take from it.
+    pub(crate) fn energy(&self, y: &State, r: &[f64; WHEELS]) -> f64 {
+        let (q, v) = (&y.as_slice()[..DOFS], &y.as_slice()[DOFS..]);
+        let mut e = self.p.m_body * G * q[0];
+        for (j, vj) in v.iter().enumerate() {
+            e += 0.5 * self.mass(j) * vj * vj;
+        }
+        let p = &self.p;
+        let spring = |k: f64, d: f64| 0.5 * k * d * d;
+        let contact = |k: f64, d: f64| spring(k, d.max(0.0));
+        for i in 0..WHEELS {
+            let (a, zp) = (i / 2, self.body_point(i, q));
+            let (ks, kt) = (p.k_susp[a], p.k_tire[a]);
+            e += match self.wheels[i] {
+                Wheel::Unused => 0.0,
+                Wheel::Mass { m } => {
+                    let zw = q[3 + i];
+                    m * G * zw + spring(ks, zw - zp) + contact(kt, r[i] - zw)
+                }
+                Wheel::Rigid => contact(ks, r[i] - zp),
+                Wheel::Series { k_eq } => contact(k_eq, r[i] - zp),
+                Wheel::Node => spring(ks, q[3 + i] - zp) + contact(kt, r[i] - q[3 + i]),
+            };
+        }
+        e
+    }
+
     /// Bounds on the fastest rates of the vehicle: `(ω_max, damping rate)` (1/s) by
     /// Gershgorin's theorem on `M⁻¹K` and `M⁻¹C` with the suspensions' own stiffness, and the
-    /// relaxation rate of the node wheels.
+    /// relaxation rate of the node wheels. An equalizer's row is bounded on the mass-scaled
+    /// matrices `M^{-1/2} K M^{-1/2}` (same eigenvalues): unscaled, its coupling to the heavy
+    /// body's pitch through the axle's long arm would dominate and shrink the step for nothing.
     pub(crate) fn rate_bounds(&self) -> (f64, f64) {
         let (k, c, _) = self.linear(&[0.0; WHEELS], true);
         let mut omega2: f64 = 0.0;
@@ -329,9 +426,22 @@ impl System {
         for j in 0..COORDINATES {
             let m = self.mass(j);
             if m > 0.0 {
-                let row = |mat: &Matrix| (0..COORDINATES).map(|l| mat[(j, l)].abs()).sum::<f64>();
+                let row = |mat: &Matrix| (0..DOFS).map(|l| mat[(j, l)].abs()).sum::<f64>();
                 omega2 = omega2.max(row(&k) / m);
                 damp = damp.max(row(&c) / m);
+            }
+        }
+        for j in COORDINATES..DOFS {
+            let m = self.mass(j);
+            if m > 0.0 {
+                let row = |mat: &Matrix| {
+                    (0..DOFS)
+                        .filter(|&l| self.mass(l) > 0.0)
+                        .map(|l| mat[(j, l)].abs() / (m * self.mass(l)).sqrt())
+                        .sum::<f64>()
+                };
+                omega2 = omega2.max(row(&k));
+                damp = damp.max(row(&c));
             }
         }
         for i in 0..WHEELS {

@@ -10,7 +10,7 @@
 
 use crate::VehicleError;
 use crate::params::{VehicleParams, WHEELS};
-use crate::system::{COORDINATES, State, System, Wheel};
+use crate::system::{COORDINATES, DOFS, State, System, Wheel};
 use serde::{Deserialize, Serialize};
 
 /// Largest `ω_max · h` of a sub-step: RK4's phase error per step ~ (ωh)⁵/120 ≈ 3e-4.
@@ -273,7 +273,7 @@ impl Vehicle {
     }
 
     fn forces(&self, y: &State, contact: &[f64; WHEELS]) -> [crate::system::WheelForces; WHEELS] {
-        let (q, v) = y.as_slice().split_at(COORDINATES);
+        let (q, v) = y.as_slice().split_at(DOFS);
         std::array::from_fn(|i| self.sys.wheel(i, q, v, contact[i]))
     }
 
@@ -312,25 +312,30 @@ impl Vehicle {
         })
     }
 
+    /// Mechanical energy (J) on the contact of the last step: kinetic (body, wheels,
+    /// equalizers), springs, tires in contact and gravity, from the unloaded springs at
+    /// elevation 0. The undamped vehicle keeps it on a held contact; dampers take from it.
+    pub fn energy(&self) -> f64 {
+        self.sys.energy(&self.y, &self.contact)
+    }
+
     /// Velocities of the body coordinates (m/s, rad/s).
     pub fn body_velocities(&self) -> [f64; 3] {
-        std::array::from_fn(|j| self.y[COORDINATES + j])
+        std::array::from_fn(|j| self.y[DOFS + j])
     }
 
     /// Body accelerations now (m/s², rad/s²; 0 at rest) on the contact of the last step: the
     /// signal of an accelerometer on the body in drive-by monitoring.
     pub fn body_accelerations(&self) -> [f64; 3] {
         let dy = self.sys.derivative(&self.y, &self.contact);
-        std::array::from_fn(|j| dy[COORDINATES + j])
+        std::array::from_fn(|j| dy[DOFS + j])
     }
 
     /// Undamped natural frequencies (Hz, ascending) of the linear vehicle with every tire in
     /// contact; massless wheels enter as their series springs.
     pub fn natural_frequencies(&self) -> Vec<f64> {
         let (k, _, _) = self.sys.linear(&[0.0; WHEELS], false);
-        let dofs: Vec<usize> = (0..COORDINATES)
-            .filter(|&j| self.sys.mass(j) > 0.0)
-            .collect();
+        let dofs: Vec<usize> = (0..DOFS).filter(|&j| self.sys.mass(j) > 0.0).collect();
         let n = dofs.len();
         let a = nalgebra::DMatrix::from_fn(n, n, |x, y| {
             let (i, j) = (dofs[x], dofs[y]);

@@ -171,8 +171,10 @@ fn symmetric_input_excites_no_roll_and_one_axle_no_pitch() {
                 let f = v.tire_forces();
                 for k in 0..5 {
                     let (l, r) = (f[2 * k], f[2 * k + 1]);
+                    // Relative to the weight: a tire near lift-off keeps the rounding of a
+                    // loaded one (the left and right equalizers are solved in turn).
                     assert!(
-                        (l - r).abs() <= 1e-12 * l.abs(),
+                        (l - r).abs() <= 1e-12 * l.abs().max(v.params().weight()),
                         "{preset:?}: axle {}: {l} {r}",
                         k + 1
                     );

@@ -180,7 +180,7 @@ fn truck(config: &StudyConfig, speed: f64, x0: f64, y0: f64) -> Component {
                 .into_iter()
                 .filter(|(name, _)| !matches!(name.as_str(), "speed" | "x0" | "y0"))
                 .map(|(name, v)| {
-                    let value = if name == "axles" {
+                    let value = if vehicle::VehicleParams::is_integer(&name) {
                         Value::Integer(v as i32)
                     } else {
                         Value::Real(v)

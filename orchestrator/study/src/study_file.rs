@@ -785,6 +785,8 @@ fn blank_vehicle() -> vehicle::VehicleParams {
         speed: 0.0,
         x0: 0.0,
         y0: 0.0,
+        group: [0; vehicle::AXLES],
+        m_equalizer: vehicle::params::DEFAULT_M_EQUALIZER,
     }
 }
 

@@ -325,6 +325,11 @@ fn set_fmi(p: &mut vehicle::VehicleParams, name: &str, v: f64) -> Result<(), Str
             return Ok(());
         }
         ("m_body", None) => &mut p.m_body,
+        ("m_equalizer", None) => &mut p.m_equalizer,
+        ("group", Some(k)) => {
+            p.group[k] = v as i32;
+            return Ok(());
+        }
         ("I_pitch", None) => &mut p.i_pitch,
         ("I_roll", None) => &mut p.i_roll,
         ("speed", None) => &mut p.speed,
@@ -518,7 +523,7 @@ impl VehicleUnit {
             .into_iter()
             .filter(|(name, _)| !matches!(name.as_str(), "speed" | "x0" | "y0"))
             .map(|(name, v)| {
-                let value = if name == "axles" {
+                let value = if vehicle::VehicleParams::is_integer(&name) {
                     Value::Integer(v as i32)
                 } else {
                     Value::Real(v)

@@ -253,7 +253,7 @@ struct StudyPlan {
 }
 
 /// The system of a plan, with the FMUs from `fmu_dir`.
-fn system_of(plan: &CasePlan, fmu_dir: &Path) -> Result<System> {
+pub fn system_of(plan: &CasePlan, fmu_dir: &Path) -> Result<System> {
     build_system(plan, fmu_dir).map_err(|cause| RunError::System {
         case: plan.name.clone(),
         cause: Box::new(cause),

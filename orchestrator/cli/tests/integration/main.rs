@@ -5,6 +5,7 @@
 //! they are missing.
 
 mod cli;
+mod config_space;
 mod conveniences;
 mod golden;
 mod plan;

@@ -18,7 +18,7 @@ fn vrs(prefix: &str) -> Vec<u32> {
 /// Sets every parameter of `p` through FMI.
 fn set_params(c: fmi2Component, p: &VehicleParams) {
     for (name, v) in p.fmi_values() {
-        if name == "axles" {
+        if VehicleParams::is_integer(&name) {
             assert_eq!(FMU.set_integer(c, &name, v as i32), fmi2OK);
         } else {
             FMU.set_by_name(c, &[name.as_str()], &[v]);
@@ -141,4 +141,21 @@ fn fmu_state_rollback_and_serialization_continue_bit_identically() {
         - first.iter().map(|o| o[0]).fold(f64::MAX, f64::min);
     assert!(spread > 10.0, "F_tire[1] varies by {spread} N");
     FMU.free(b);
+}
+
+#[test]
+fn huge_steps_are_refused_naming_the_limit_and_the_call_returns() {
+    let master = FMU.master();
+    for h in [1e6, 1e300] {
+        let c = master.instantiate();
+        set_params(c, &Preset::Class9.params());
+        FMU.initialize(c);
+        assert_eq!(FMU.do_step(c, 0.0, h), fmi2Error, "h = {h}");
+        let message = master.last_message();
+        assert!(
+            message.contains("MAX_SUBSTEPS = 1000000") && message.contains(&format!("{h}")),
+            "{message}"
+        );
+        FMU.free(c);
+    }
 }

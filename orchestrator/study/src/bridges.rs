@@ -383,6 +383,9 @@ impl BeamDeck {
             zeta: self.zeta,
             modes: self.modes,
             x_mon: self.monitor_x.unwrap_or(0.5 * self.span),
+            // The study's beam is one simply supported span (continuous spans are the
+            // deck unit's; the study file does not offer them yet).
+            ..beam::BeamParams::default()
         }
     }
 }

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="bridge_beam" guid="{242cede0-3e53-a22e-546d-742e7974e765}" description="Simply supported Euler-Bernoulli beam by its exact modes under up to ten moving loads (y ignored), exact modal stepping" version="0.1.0" generationTool="bridge-cosim fmi2-export" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="bridge_beam" guid="{bf736660-9638-2c05-0900-dad125dce3a8}" description="Simply supported Euler-Bernoulli beam by its exact modes under up to ten moving loads (y ignored), exact modal stepping" version="0.1.0" generationTool="bridge-cosim fmi2-export" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="bridge_beam" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="Hz">
@@ -26,22 +26,22 @@
   <DefaultExperiment startTime="0" stopTime="1" stepSize="0.001"/>
   <ModelVariables>
     <ScalarVariable name="L" valueReference="0" description="Span (supports at x = 0 and x = L)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="25"/>
+      <Real unit="m" min="-1000000" max="1000000" start="25"/>
     </ScalarVariable>
     <ScalarVariable name="EI" valueReference="1" description="Bending rigidity" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m2" start="85347000000"/>
+      <Real unit="N.m2" min="0" max="1000000000000000000" start="85347000000"/>
     </ScalarVariable>
     <ScalarVariable name="m" valueReference="2" description="Mass per length" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg/m" start="2303"/>
+      <Real unit="kg/m" min="0" max="1000000000" start="2303"/>
     </ScalarVariable>
     <ScalarVariable name="zeta" valueReference="3" description="Modal damping ratio of every mode, in [0, 1)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0"/>
+      <Real min="-1000000" max="1000000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="modes" valueReference="4" description="Number of modes kept (sin(n pi x / L), n = 1..modes)" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="10"/>
+      <Integer min="1" max="1000" start="10"/>
     </ScalarVariable>
     <ScalarVariable name="x_mon" valueReference="5" description="Monitor point along the span (default midspan of the default beam)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="12.5"/>
+      <Real unit="m" min="-1000000" max="1000000" start="12.5"/>
     </ScalarVariable>
     <ScalarVariable name="F[1]" valueReference="6" description="Load (down), held over the communication step; 0 when unconnected" causality="input" variability="continuous">
       <Real unit="N" start="0"/>

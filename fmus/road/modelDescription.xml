@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="road" guid="{2f8adbf6-26dc-2984-c699-19962107644f}" description="Road elevation under up to ten wheels from a roughness PSD (Dodds &amp; Robson / ISO 8608)" version="0.1.0" generationTool="bridge-cosim fmi2-export" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="road" guid="{44eb31c7-1ea5-28a5-66e8-179ba2a4033c}" description="Road elevation under up to ten wheels from a roughness PSD (Dodds &amp; Robson / ISO 8608)" version="0.1.0" generationTool="bridge-cosim fmi2-export" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="road" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -17,31 +17,31 @@
   <DefaultExperiment startTime="0" stopTime="1" stepSize="0.001"/>
   <ModelVariables>
     <ScalarVariable name="A" valueReference="0" description="Roughness coefficient of S(phi) = A (phi/phi0)^-w, phi0 = 1/(2 pi) cycle/m" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m3/cycle" start="0.000005"/>
+      <Real unit="m3/cycle" min="0" max="1" start="0.000005"/>
     </ScalarVariable>
     <ScalarVariable name="w" valueReference="1" description="Waviness exponent w" causality="parameter" variability="fixed" initial="exact">
-      <Real start="2"/>
+      <Real min="-1000000" max="1000000" start="2"/>
     </ScalarVariable>
     <ScalarVariable name="iso_class" valueReference="2" description="0 = use A; 1..8 = ISO 8608 class A..H" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="0"/>
+      <Integer min="0" max="8" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="method" valueReference="3" description="1 = white noise through the first-order recursive filter (dissertation eq. 3.4); 2 = sum of cosines with random phases" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="1"/>
+      <Integer min="1" max="2" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="length" valueReference="4" description="Length of the generated road" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="256"/>
+      <Real unit="m" min="-1000000" max="1000000" start="256"/>
     </ScalarVariable>
     <ScalarVariable name="samples" valueReference="5" description="Number of sample intervals (spacing = length/samples)" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="2048"/>
+      <Integer min="2" max="16777216" start="2048"/>
     </ScalarVariable>
     <ScalarVariable name="x_start" valueReference="6" description="Position of the first road sample" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0"/>
+      <Real unit="m" min="-1000000" max="1000000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="seed" valueReference="7" description="Seed of the random stream (&gt;= 0; ChaCha8)" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="0"/>
+      <Integer min="0" max="2147483647" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="tracks" valueReference="8" description="1 = one profile under both wheel tracks; 2 = independent left/right profiles" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="1"/>
+      <Integer min="1" max="2" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="detrend" valueReference="9" description="Remove each track's least-squares line (the random walk of method 1 is not stationary)" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>

@@ -117,7 +117,9 @@ impl CoSimModel for Dummy {
             )
             .inputs("u", 2, "m", "Input", |m, i| m.u[i], |m, i, v| m.u[i] = v)
             .outputs("y", 2, "m", "gain·∫u + u", |m, i| m.y[i])
-            .calculated_parameters("twice_gain", 1, "", "2·gain", |m, _| m.twice_gain);
+            .calculated_parameters("twice_gain", 1, "", "2·gain", |m, _| m.twice_gain)
+            // Wider than the unit's own check (>= 0), so that the tests reach that check.
+            .bounds("count", -1000.0, 1000.0);
         let table = OFFSET_NAMES
             .iter()
             .enumerate()

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="bridge_beam" instantiationToken="{b3b4a825-7ede-9b86-0fb9-c570a9f1b0a6}" description="Simply supported Euler-Bernoulli beam by its exact modes under up to ten moving loads (y ignored), exact modal stepping" version="0.1.0" generationTool="bridge-cosim fmi3-export" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="bridge_beam" instantiationToken="{d28e3c19-4cca-6eb2-1305-ca380c35c5b1}" description="Simply supported Euler-Bernoulli beam by its exact modes under up to ten moving loads (y ignored), exact modal stepping" version="0.1.0" generationTool="bridge-cosim fmi3-export" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="bridge_beam" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
     <Unit name="Hz">
@@ -28,12 +28,12 @@
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="1" stepSize="0.001"/>
   <ModelVariables>
-    <Float64 name="L" valueReference="0" description="Span (supports at x = 0 and x = L)" causality="parameter" variability="fixed" initial="exact" unit="m" start="25"/>
-    <Float64 name="EI" valueReference="1" description="Bending rigidity" causality="parameter" variability="fixed" initial="exact" unit="N.m2" start="85347000000"/>
-    <Float64 name="m" valueReference="2" description="Mass per length" causality="parameter" variability="fixed" initial="exact" unit="kg/m" start="2303"/>
-    <Float64 name="zeta" valueReference="3" description="Modal damping ratio of every mode, in [0, 1)" causality="parameter" variability="fixed" initial="exact" start="0"/>
-    <Int32 name="modes" valueReference="4" description="Number of modes kept (sin(n pi x / L), n = 1..modes)" causality="parameter" variability="fixed" initial="exact" start="10"/>
-    <Float64 name="x_mon" valueReference="5" description="Monitor point along the span (default midspan of the default beam)" causality="parameter" variability="fixed" initial="exact" unit="m" start="12.5"/>
+    <Float64 name="L" valueReference="0" description="Span (supports at x = 0 and x = L)" causality="parameter" variability="fixed" initial="exact" unit="m" min="-1000000" max="1000000" start="25"/>
+    <Float64 name="EI" valueReference="1" description="Bending rigidity" causality="parameter" variability="fixed" initial="exact" unit="N.m2" min="0" max="1000000000000000000" start="85347000000"/>
+    <Float64 name="m" valueReference="2" description="Mass per length" causality="parameter" variability="fixed" initial="exact" unit="kg/m" min="0" max="1000000000" start="2303"/>
+    <Float64 name="zeta" valueReference="3" description="Modal damping ratio of every mode, in [0, 1)" causality="parameter" variability="fixed" initial="exact" min="-1000000" max="1000000" start="0"/>
+    <Int32 name="modes" valueReference="4" description="Number of modes kept (sin(n pi x / L), n = 1..modes)" causality="parameter" variability="fixed" initial="exact" min="1" max="1000" start="10"/>
+    <Float64 name="x_mon" valueReference="5" description="Monitor point along the span (default midspan of the default beam)" causality="parameter" variability="fixed" initial="exact" unit="m" min="-1000000" max="1000000" start="12.5"/>
     <Float64 name="F[1]" valueReference="6" description="Load (down), held over the communication step; 0 when unconnected" causality="input" variability="continuous" unit="N" start="0"/>
     <Float64 name="F[2]" valueReference="7" description="Load (down), held over the communication step; 0 when unconnected" causality="input" variability="continuous" unit="N" start="0"/>
     <Float64 name="F[3]" valueReference="8" description="Load (down), held over the communication step; 0 when unconnected" causality="input" variability="continuous" unit="N" start="0"/>

@@ -88,6 +88,9 @@ impl CoSimModel for BridgeBeamUnit {
             .parameter("zeta", "", "Modal damping ratio of every mode, in [0, 1)", |m, _| m.params.zeta, |m, _, v| m.params.zeta = v)
             .integer_parameter("modes", "Number of modes kept (sin(n pi x / L), n = 1..modes)", |m, _| m.modes, |m, _, v| m.modes = v)
             .parameter("x_mon", "m", "Monitor point along the span (default midspan of the default beam)", |m, _| m.params.x_mon, |m, _, v| m.params.x_mon = v)
+            // Each mode costs a few numbers per load: a thousand is far beyond convergence
+            // and far below an allocation that hurts (2^31 modes would be 16 GB).
+            .bounds("modes", 1.0, 1000.0)
             ;
         load_rows(table, &LoadTexts {
             force: "Load (down), held over the communication step; 0 when unconnected",

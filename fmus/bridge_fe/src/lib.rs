@@ -201,6 +201,14 @@ impl DeckKind for FeMesh {
             .parameter("diaphragm_height", "m", "Model 2: diaphragm web height below the slab", |m, _| m.kind.section.diaphragm_height, |m, _, v| m.kind.section.diaphragm_height = v)
             .parameter("E", "Pa", "Model 2: Young's modulus of the concrete", |m, _| m.kind.section.e, |m, _, v| m.kind.section.e = v)
             .parameter("nu", "", "Model 2: Poisson's ratio of the concrete, in [0, 0.5)", |m, _| m.kind.section.nu, |m, _, v| m.kind.section.nu = v)
+            // The mesh model's own limits, declared so the exporter enforces them.
+            .bounds("model", 1.0, 2.0)
+            .bounds("nx", 1.0, bridge_fe_model::MAX_ELEMENTS_PER_DIRECTION as f64)
+            .bounds("ny", 1.0, bridge_fe_model::MAX_ELEMENTS_PER_DIRECTION as f64)
+            .bounds("modes", 1.0, bridge_fe_model::MAX_FE_MODES as f64)
+            .budget(&["nx", "ny"], bridge_fe_model::MAX_ELEMENTS as f64, "mesh elements")
+            .bounds("girders", 1.0, 100.0)
+            .bounds("diaphragms", 1.0, 100.0)
     }
 
     fn params(&self, deck: PlateParams) -> Result<FeParams, ModelError> {

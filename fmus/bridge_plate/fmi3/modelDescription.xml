@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="bridge_plate" instantiationToken="{4cace312-5336-c42e-98c3-181061bea8b2}" description="Orthotropic Kirchhoff plate deck (x = 0, a simply supported; y = +-b/2 free) under up to ten moving loads, Levy modes and exact modal stepping" version="0.1.0" generationTool="bridge-cosim fmi3-export" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="bridge_plate" instantiationToken="{7b66f32d-49ca-b7f7-61a1-2a6572508a70}" description="Orthotropic Kirchhoff plate deck (x = 0, a simply supported; y = +-b/2 free) under up to ten moving loads, Levy modes and exact modal stepping" version="0.1.0" generationTool="bridge-cosim fmi3-export" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="bridge_plate" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="1" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
     <Unit name="Hz">
@@ -28,20 +28,20 @@
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="3.5" stepSize="0.001"/>
   <ModelVariables>
-    <Float64 name="a" valueReference="0" description="Span along x (simply supported edges x = 0 and x = a)" causality="parameter" variability="fixed" initial="exact" unit="m" start="34.29"/>
-    <Float64 name="b" valueReference="1" description="Width along y (free edges y = -b/2 and y = +b/2)" causality="parameter" variability="fixed" initial="exact" unit="m" start="13.002768"/>
-    <Float64 name="h" valueReference="2" description="Thickness (only the mass per area rho*h enters)" causality="parameter" variability="fixed" initial="exact" unit="m" start="0.176784"/>
-    <Float64 name="rho" valueReference="3" description="Density" causality="parameter" variability="fixed" initial="exact" unit="kg/m3" start="2400.6345360755076"/>
-    <Float64 name="Dx" valueReference="4" description="Flexural rigidity along the span" causality="parameter" variability="fixed" initial="exact" unit="N.m" start="3157022092.689666"/>
-    <Float64 name="Dy" valueReference="5" description="Flexural rigidity across the span" causality="parameter" variability="fixed" initial="exact" unit="N.m" start="349123121.69533557"/>
-    <Float64 name="H" valueReference="6" description="Torsional rigidity H = D1 + 2 Dxy" causality="parameter" variability="fixed" initial="exact" unit="N.m" start="23184486.916466948"/>
-    <Float64 name="D1" valueReference="7" description="Poisson coupling rigidity (chapter V: nu_xy*Dy; default 0, since nu_xy*Dy &gt; H for the T-beam deck)" causality="parameter" variability="fixed" initial="exact" unit="N.m" start="0"/>
-    <Float64 name="nu_xy" valueReference="8" description="Poisson ratio; not used by the Levy plate (set D1 = nu_xy*Dy for chapter V), shared by both decks" causality="parameter" variability="fixed" initial="exact" start="0.2"/>
-    <Float64 name="zeta" valueReference="9" description="Modal damping ratio of every mode, 0 &lt;= zeta &lt; 1" causality="parameter" variability="fixed" initial="exact" start="0"/>
-    <Int32 name="modes_m" valueReference="10" description="Half-waves along the span kept, m = 1..modes_m" causality="parameter" variability="fixed" initial="exact" start="8"/>
-    <Int32 name="modes_n" valueReference="11" description="Lateral modes kept per m (lowest in frequency, symmetric and antisymmetric together)" causality="parameter" variability="fixed" initial="exact" start="6"/>
-    <Float64 name="x_mon" valueReference="12" description="Monitor point along the span (on the deck; default: centre of the default deck)" causality="parameter" variability="fixed" initial="exact" unit="m" start="17.145"/>
-    <Float64 name="y_mon" valueReference="13" description="Monitor point across the deck from the centre line" causality="parameter" variability="fixed" initial="exact" unit="m" start="0"/>
+    <Float64 name="a" valueReference="0" description="Span along x (simply supported edges x = 0 and x = a)" causality="parameter" variability="fixed" initial="exact" unit="m" min="-1000000" max="1000000" start="34.29"/>
+    <Float64 name="b" valueReference="1" description="Width along y (free edges y = -b/2 and y = +b/2)" causality="parameter" variability="fixed" initial="exact" unit="m" min="-1000000" max="1000000" start="13.002768"/>
+    <Float64 name="h" valueReference="2" description="Thickness (only the mass per area rho*h enters)" causality="parameter" variability="fixed" initial="exact" unit="m" min="-1000000" max="1000000" start="0.176784"/>
+    <Float64 name="rho" valueReference="3" description="Density" causality="parameter" variability="fixed" initial="exact" unit="kg/m3" min="0" max="1000000" start="2400.6345360755076"/>
+    <Float64 name="Dx" valueReference="4" description="Flexural rigidity along the span" causality="parameter" variability="fixed" initial="exact" unit="N.m" min="-10000000000000000" max="10000000000000000" start="3157022092.689666"/>
+    <Float64 name="Dy" valueReference="5" description="Flexural rigidity across the span" causality="parameter" variability="fixed" initial="exact" unit="N.m" min="-10000000000000000" max="10000000000000000" start="349123121.69533557"/>
+    <Float64 name="H" valueReference="6" description="Torsional rigidity H = D1 + 2 Dxy" causality="parameter" variability="fixed" initial="exact" unit="N.m" min="-10000000000000000" max="10000000000000000" start="23184486.916466948"/>
+    <Float64 name="D1" valueReference="7" description="Poisson coupling rigidity (chapter V: nu_xy*Dy; default 0, since nu_xy*Dy &gt; H for the T-beam deck)" causality="parameter" variability="fixed" initial="exact" unit="N.m" min="-10000000000000000" max="10000000000000000" start="0"/>
+    <Float64 name="nu_xy" valueReference="8" description="Poisson ratio; not used by the Levy plate (set D1 = nu_xy*Dy for chapter V), shared by both decks" causality="parameter" variability="fixed" initial="exact" min="-1000000" max="1000000" start="0.2"/>
+    <Float64 name="zeta" valueReference="9" description="Modal damping ratio of every mode, 0 &lt;= zeta &lt; 1" causality="parameter" variability="fixed" initial="exact" min="-1000000" max="1000000" start="0"/>
+    <Int32 name="modes_m" valueReference="10" description="Half-waves along the span kept, m = 1..modes_m" causality="parameter" variability="fixed" initial="exact" min="1" max="500" start="8"/>
+    <Int32 name="modes_n" valueReference="11" description="Lateral modes kept per m (lowest in frequency, symmetric and antisymmetric together)" causality="parameter" variability="fixed" initial="exact" min="1" max="500" start="6"/>
+    <Float64 name="x_mon" valueReference="12" description="Monitor point along the span (on the deck; default: centre of the default deck)" causality="parameter" variability="fixed" initial="exact" unit="m" min="-1000000" max="1000000" start="17.145"/>
+    <Float64 name="y_mon" valueReference="13" description="Monitor point across the deck from the centre line" causality="parameter" variability="fixed" initial="exact" unit="m" min="-1000000" max="1000000" start="0"/>
     <Boolean name="allow_negative_twist" valueReference="14" description="Accept D1 &gt; H (negative twisting rigidity Dxy) instead of refusing it" causality="parameter" variability="fixed" initial="exact" start="false"/>
     <Float64 name="F[1]" valueReference="15" description="Load (down), held over the communication step (linear with an input derivative); 0 when unconnected" causality="input" variability="continuous" unit="N" start="0"/>
     <Float64 name="F[2]" valueReference="16" description="Load (down), held over the communication step (linear with an input derivative); 0 when unconnected" causality="input" variability="continuous" unit="N" start="0"/>

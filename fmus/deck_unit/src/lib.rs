@@ -245,6 +245,10 @@ impl<K: DeckKind> CoSimModel for DeckUnit<K> {
             f: "Natural frequencies of the modes kept, ascending; 0 beyond the modes kept",
         })
         .calculated_parameters("Dxy", 0, "N.m", "Twisting rigidity Dxy = (H - D1)/2 of the plate rigidities", |m, _| m.dxy)
+        // The plate's own limits on its mode counts, declared so the exporter enforces them.
+        .bounds(PARAMS[MODES_M].name, 1.0, bridge_plate_model::MAX_MODES_PER_DIRECTION as f64)
+        .bounds(PARAMS[MODES_N].name, 1.0, bridge_plate_model::MAX_MODES_PER_DIRECTION as f64)
+        .budget(&[PARAMS[MODES_M].name, PARAMS[MODES_N].name], bridge_plate_model::MAX_MODES as f64, "modes")
     }
 
     fn initialize(&mut self, _ctx: &mut Context<'_>, start_time: f64) -> Result<(), ModelError> {

@@ -142,11 +142,23 @@ pub unsafe fn set_debug_logging<M: CoSimModel, A: Abi>(
 }
 
 impl<M: CoSimModel, A: Abi> Instance<M, A> {
-    /// Record the experiment's start time (tolerance and stop time are not used: the units
-    /// choose their own internal steps, and any stop time is accepted).
-    pub fn set_start_time(&mut self, start_time: f64) -> Result<(), String> {
+    /// Record the experiment's start time. The tolerance and the stop time are not used
+    /// (the units choose their own internal steps), but a defined stop time must be a
+    /// number not before the start (FMI 2.0 and 3.0 both require `stopTime >= startTime`).
+    pub fn set_experiment(
+        &mut self,
+        start_time: f64,
+        stop_time: Option<f64>,
+    ) -> Result<(), String> {
         if !start_time.is_finite() {
             return Err(format!("startTime = {start_time} is not finite"));
+        }
+        if let Some(stop) = stop_time {
+            if !(stop >= start_time) {
+                return Err(format!(
+                    "stopTime = {stop} is before startTime = {start_time} (or not a number)"
+                ));
+            }
         }
         self.start_time = start_time;
         self.time = start_time;

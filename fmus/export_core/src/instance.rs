@@ -167,6 +167,11 @@ impl<M: CoSimModel, A: Abi> Instance<M, A> {
             _ => return Ok(()),
         };
         if phase == Phase::Initialization && !self.initialized {
+            // Declared bounds and budgets first: the unit is never built from values
+            // outside them (a huge mode count would be a huge allocation).
+            self.table
+                .check_parameters(&self.model)
+                .map_err(|e| ModelError::new(format!("{}: {e}", M::NAME)))?;
             let start = self.start_time;
             self.call_unit(|model, ctx| model.initialize(ctx, start))?;
             self.initialized = true;

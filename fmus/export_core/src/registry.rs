@@ -1,5 +1,5 @@
-//! The live instances of this library, so that a stale or foreign handle is an error
-//! instead of undefined behaviour, for both FMI versions.
+//! The live instances and FMU states of this library, so that a stale or foreign handle is
+//! an error instead of undefined behaviour, for both FMI versions.
 //!
 //! The handle an importer gets from instantiation is not the instance's address but a
 //! number that is never reused in this process; every call looks it up here. A second free,
@@ -8,7 +8,8 @@
 //! refused without touching memory: the key holds the type of the instance, unit and ABI
 //! both. The lock is held only for the lookup: the standards let different instances run in
 //! parallel threads, and one instance is used by one thread at a time, so the pointer found
-//! stays valid for the call.
+//! stays valid for the call. FMU states (`fmi2FMUstate`, `fmi3FMUState`) are handles of the
+//! same kind: a state freed twice, used after its free, or a junk pointer is refused.
 
 use std::any::TypeId;
 use std::collections::HashMap;
@@ -20,7 +21,7 @@ use unit_api::CoSimModel;
 
 use crate::{Abi, Instance};
 
-/// Handle number → (the instance's type, its address).
+/// Handle number → (the object's type, its address).
 type Live = HashMap<usize, (TypeId, usize)>;
 
 static LIVE: Mutex<Option<Live>> = Mutex::new(None);
@@ -35,34 +36,52 @@ fn live() -> MutexGuard<'static, Option<Live>> {
 
 /// Register a new instance and return its handle.
 pub(crate) fn register<M: CoSimModel, A: Abi>(instance: Box<Instance<M, A>>) -> *mut c_void {
-    let handle = NEXT.fetch_add(1, Ordering::Relaxed);
-    let address = Box::into_raw(instance) as usize;
-    live()
-        .get_or_insert_with(HashMap::new)
-        .insert(handle, (TypeId::of::<Instance<M, A>>(), address));
-    // The handle is an opaque number that only this module turns back into an instance.
-    std::ptr::without_provenance_mut(handle)
+    register_any(instance)
 }
 
 /// The instance of a live handle of this unit and ABI; `None` for null, freed or foreign
 /// handles.
 pub(crate) fn find<M: CoSimModel, A: Abi>(handle: *mut c_void) -> Option<*mut Instance<M, A>> {
-    let live = live();
-    let &(kind, address) = live.as_ref()?.get(&handle.addr())?;
-    (kind == TypeId::of::<Instance<M, A>>()).then_some(address as *mut Instance<M, A>)
+    find_any(handle)
 }
 
 /// Unregister a live handle and hand back its instance to drop; `None` if the handle is
 /// not live (a double free) or not of this unit and ABI.
 pub(crate) fn remove<M: CoSimModel, A: Abi>(handle: *mut c_void) -> Option<Box<Instance<M, A>>> {
+    remove_any(handle)
+}
+
+/// Register any object (an instance, an FMU state) and return its handle: a number never
+/// reused in this process, whose key holds the object's type.
+pub(crate) fn register_any<T: 'static>(object: Box<T>) -> *mut c_void {
+    let handle = NEXT.fetch_add(1, Ordering::Relaxed);
+    let address = Box::into_raw(object) as usize;
+    live()
+        .get_or_insert_with(HashMap::new)
+        .insert(handle, (TypeId::of::<T>(), address));
+    // The handle is an opaque number that only this module turns back into an object.
+    std::ptr::without_provenance_mut(handle)
+}
+
+/// The object of a live handle of type `T`; `None` for null, freed, junk or other-typed
+/// handles (an instance passed as a state, another unit's state).
+pub(crate) fn find_any<T: 'static>(handle: *mut c_void) -> Option<*mut T> {
+    let live = live();
+    let &(kind, address) = live.as_ref()?.get(&handle.addr())?;
+    (kind == TypeId::of::<T>()).then_some(address as *mut T)
+}
+
+/// Unregister a live handle of type `T` and hand back its object to drop; `None` if the
+/// handle is not live (a double free) or of another type.
+pub(crate) fn remove_any<T: 'static>(handle: *mut c_void) -> Option<Box<T>> {
     let mut live = live();
     let map = live.as_mut()?;
     let &(kind, address) = map.get(&handle.addr())?;
-    if kind != TypeId::of::<Instance<M, A>>() {
+    if kind != TypeId::of::<T>() {
         return None;
     }
     map.remove(&handle.addr());
-    // SAFETY: registered from Box::into_raw in `register` for this type, and removed from
-    // the map just now, so no other call can find it again.
-    Some(unsafe { Box::from_raw(address as *mut Instance<M, A>) })
+    // SAFETY: registered from Box::into_raw in `register_any` for this type, and removed
+    // from the map just now, so no other call can find it again.
+    Some(unsafe { Box::from_raw(address as *mut T) })
 }

@@ -7,7 +7,7 @@ use fmi_schema_common::{
     BaseUnit, Category, DefaultExperiment, Initial, LogCategories, Unit, UnitDefinitions,
     Variability,
 };
-use unit_api::{Access, Causality, CoSimModel, DataType, LogCategory, VarTable, units};
+use unit_api::{Access, Bounds, Causality, CoSimModel, DataType, LogCategory, VarTable, units};
 
 use crate::Abi;
 
@@ -56,6 +56,8 @@ pub struct Row<'a> {
     pub start: Option<Start>,
     /// May the output depend on an input at the same time (false: `dependencies=""`).
     pub feedthrough: bool,
+    /// The declared range of a parameter (`min`, `max`).
+    pub bounds: Option<Bounds>,
 }
 
 impl Row<'_> {
@@ -86,8 +88,29 @@ fn initial(i: unit_api::Initial) -> Initial {
 }
 
 /// The rows of a unit's table, start values read from `M::default()`.
+///
+/// # Panics
+/// If a default lies outside its declared bounds or budget, or an Integer parameter
+/// declares no bounds: a mistake of the unit's table,
+/// caught by its tests (and by `cargo fmu`) before it ships.
 pub fn rows<M: CoSimModel>(table: &VarTable<M>) -> Vec<Row<'_>> {
     let defaults = M::default();
+    if let Err(e) = table.check_parameters(&defaults) {
+        panic!("{}: the defaults break the declared bounds: {e}", M::NAME);
+    }
+    let unbounded = table.vars().iter().find(|v| {
+        v.causality == Causality::Parameter
+            && v.access.data_type() != DataType::Boolean
+            && v.bounds.is_none()
+    });
+    if let Some(var) = unbounded {
+        panic!(
+            "{}: parameter {} declares no bounds (VarTable::bounds): every count or code \
+             needs a range, so that no value can make the unit allocate or loop without end",
+            M::NAME,
+            var.name
+        );
+    }
     table
         .vars()
         .iter()
@@ -112,6 +135,7 @@ pub fn rows<M: CoSimModel>(table: &VarTable<M>) -> Vec<Row<'_>> {
                 data_type: var.access.data_type(),
                 start,
                 feedthrough: var.feedthrough,
+                bounds: var.bounds,
             }
         })
         .collect()

@@ -7,7 +7,9 @@
 //! starts with the interface fingerprint (FMI 2.0 GUID, FMI 3.0 instantiation token) so that
 //! bytes from another FMU, another build or the other FMI version are refused. Bytes that
 //! come back are not trusted: the checksum catches corruption, and the decoded state is
-//! validated (machine state, finite times, finite outputs) before it can be restored.
+//! validated (machine state, finite times, declared parameter bounds, finite outputs) before
+//! it can be restored. A state handle is a number of the core's registry, like an instance
+//! handle: freeing it twice, using it after the free or passing a junk pointer is an error.
 
 use std::ffi::c_void;
 
@@ -15,7 +17,9 @@ use serde::{Deserialize, Serialize};
 use unit_api::CoSimModel;
 
 use crate::boundary::{c_slice, c_slice_mut, out_param, with_instance};
-use crate::{ANY_BUT_FATAL, Abi, CallResult, Instance, MachineState, Status, outputs_finite};
+use crate::{
+    ANY_BUT_FATAL, Abi, CallResult, Instance, MachineState, Status, outputs_finite, registry,
+};
 
 /// The first bytes of a serialized state of this exporter (format version 1).
 pub const MAGIC: [u8; 4] = *b"BCS1";
@@ -120,6 +124,9 @@ impl<M: CoSimModel> Snapshot<M> {
                 self.time, self.start_time
             ));
         }
+        // A state carries the parameters the unit is rebuilt from: the same bounds and
+        // budgets as a set call.
+        inst.table.check_parameters(&self.model)?;
         if !self.outputs_stale {
             outputs_finite(inst.table, &self.model, self.time).map_err(|e| e.to_string())?;
         }
@@ -127,35 +134,48 @@ impl<M: CoSimModel> Snapshot<M> {
     }
 }
 
-/// Store `snapshot` in `*slot`: a new allocation if it is null, else overwrite in place.
-///
-/// # Safety
-/// `*slot` must be null or a state made by this unit and not yet freed.
-unsafe fn store<M: CoSimModel>(slot: &mut *mut c_void, snapshot: Snapshot<M>) {
+/// Store `snapshot` in `*slot`: a new registered state if it is null, else overwrite the
+/// live state it names (a freed or junk handle is refused, never written through).
+fn store<M: CoSimModel, A: Abi>(
+    slot: &mut *mut c_void,
+    snapshot: Snapshot<M>,
+) -> Result<(), String> {
     if slot.is_null() {
-        *slot = Box::into_raw(Box::new(snapshot)).cast();
+        *slot = registry::register_any(Box::new(snapshot));
     } else {
-        // SAFETY: by contract a live Snapshot<M> made by this unit.
-        unsafe { *slot.cast::<Snapshot<M>>() = snapshot };
+        let live = snapshot_ptr::<M, A>(*slot)?;
+        // SAFETY: a live state of this unit (the registry holds it until it is freed), used
+        // by one thread at a time by the standards' contract.
+        unsafe { *live = snapshot };
     }
+    Ok(())
 }
 
-/// # Safety
-/// `state` must be null or a live state made by this unit.
-unsafe fn snapshot_ref<'a, M: CoSimModel, A: Abi>(
-    state: *mut c_void,
-) -> Result<&'a Snapshot<M>, String> {
+/// The live state behind a handle; null, freed, junk and other units' handles are refused.
+fn snapshot_ptr<M: CoSimModel, A: Abi>(state: *mut c_void) -> Result<*mut Snapshot<M>, String> {
     if state.is_null() {
         return Err(format!("{} is a null pointer", A::FMU_STATE));
     }
-    // SAFETY: non-null and, by contract, a live Snapshot<M>.
-    Ok(unsafe { &*state.cast::<Snapshot<M>>() })
+    registry::find_any::<Snapshot<M>>(state).ok_or_else(|| {
+        format!(
+            "{} {state:p} is no live state of {} (freed already, or never made by it)",
+            A::FMU_STATE,
+            M::NAME
+        )
+    })
+}
+
+fn snapshot_ref<'a, M: CoSimModel, A: Abi>(state: *mut c_void) -> Result<&'a Snapshot<M>, String> {
+    let live = snapshot_ptr::<M, A>(state)?;
+    // SAFETY: a live state, as in `store`.
+    Ok(unsafe { &*live })
 }
 
 /// Save the instance's state into `*state` (a new one if it is null).
 ///
 /// # Safety
-/// `handle` as for every call; `state` must point to null or to a live state of this unit.
+/// `handle` as for every call; `state` must be null or writable (the state it holds may be
+/// any value).
 pub unsafe fn get_fmu_state<M: CoSimModel, A: Abi>(
     handle: *mut c_void,
     call: &'static str,
@@ -165,7 +185,7 @@ pub unsafe fn get_fmu_state<M: CoSimModel, A: Abi>(
     unsafe {
         with_instance::<M, A>(handle, call, ANY_BUT_FATAL, |inst| -> CallResult {
             let slot = out_param(state, A::FMU_STATE)?;
-            store(slot, Snapshot::of(inst));
+            store::<M, A>(slot, Snapshot::of(inst))?;
             Ok(Status::Ok)
         })
     }
@@ -174,7 +194,7 @@ pub unsafe fn get_fmu_state<M: CoSimModel, A: Abi>(
 /// Restore a saved state.
 ///
 /// # Safety
-/// `handle` as for every call; `state` must be null or a live state of this unit.
+/// `handle` as for every call; `state` may be any value.
 pub unsafe fn set_fmu_state<M: CoSimModel, A: Abi>(
     handle: *mut c_void,
     call: &'static str,
@@ -192,7 +212,8 @@ pub unsafe fn set_fmu_state<M: CoSimModel, A: Abi>(
 /// Free `*state` and set it to null; a null `*state` is a no-op.
 ///
 /// # Safety
-/// `handle` as for every call; `state` must point to null or to a live state of this unit.
+/// `handle` as for every call; `state` must be null or writable (the state it holds may be
+/// any value).
 pub unsafe fn free_fmu_state<M: CoSimModel, A: Abi>(
     handle: *mut c_void,
     call: &'static str,
@@ -203,8 +224,15 @@ pub unsafe fn free_fmu_state<M: CoSimModel, A: Abi>(
         with_instance::<M, A>(handle, call, ANY_BUT_FATAL, |_| -> CallResult {
             let slot = out_param(state, A::FMU_STATE)?;
             if !slot.is_null() {
-                // SAFETY: made by Box::into_raw in `store`, not yet freed by contract.
-                drop(Box::from_raw(slot.cast::<Snapshot<M>>()));
+                let Some(snapshot) = registry::remove_any::<Snapshot<M>>(*slot) else {
+                    return Err(format!(
+                        "{} {:p} is no live state of {} (freed already, or never made by it)",
+                        A::FMU_STATE,
+                        *slot,
+                        M::NAME
+                    ));
+                };
+                drop(snapshot);
                 *slot = std::ptr::null_mut();
             }
             Ok(Status::Ok)
@@ -215,7 +243,7 @@ pub unsafe fn free_fmu_state<M: CoSimModel, A: Abi>(
 /// The size of a state's serialized bytes.
 ///
 /// # Safety
-/// `handle` as for every call; `state` a live state of this unit; `size` writable.
+/// `handle` as for every call; `state` any value; `size` writable.
 pub unsafe fn serialized_size<M: CoSimModel, A: Abi>(
     handle: *mut c_void,
     call: &'static str,
@@ -235,7 +263,7 @@ pub unsafe fn serialized_size<M: CoSimModel, A: Abi>(
 /// Serialize a state into `size` bytes (the size [`serialized_size`] gave).
 ///
 /// # Safety
-/// `handle` as for every call; `state` a live state of this unit; `bytes` holds `size` bytes.
+/// `handle` as for every call; `state` any value; `bytes` holds `size` bytes.
 pub unsafe fn serialize<M: CoSimModel, A: Abi>(
     handle: *mut c_void,
     call: &'static str,
@@ -264,7 +292,7 @@ pub unsafe fn serialize<M: CoSimModel, A: Abi>(
 ///
 /// # Safety
 /// `handle` as for every call; `bytes` holds `size` bytes; `state` points to null or to a
-/// live state of this unit.
+/// handle (any value).
 pub unsafe fn deserialize<M: CoSimModel, A: Abi>(
     handle: *mut c_void,
     call: &'static str,
@@ -278,7 +306,7 @@ pub unsafe fn deserialize<M: CoSimModel, A: Abi>(
             let encoded = c_slice(bytes, size, "serializedState")?;
             let snapshot = Snapshot::<M>::from_bytes(encoded, inst)?;
             let slot = out_param(state, A::FMU_STATE)?;
-            store(slot, snapshot);
+            store::<M, A>(slot, snapshot)?;
             Ok(Status::Ok)
         })
     }

@@ -149,7 +149,7 @@ pub unsafe fn get<M: CoSimModel, A: Abi, T>(
 /// # Safety
 /// `handle` as for every call; `vr` holds `n_vr` and `values` `n_values` elements.
 #[allow(clippy::too_many_arguments)]
-pub unsafe fn set<M: CoSimModel, A: Abi, T: Copy + Debug>(
+pub unsafe fn set<M: CoSimModel, A: Abi, T: Number + Debug>(
     handle: *mut c_void,
     call: &'static str,
     expected: &'static str,
@@ -177,6 +177,8 @@ pub unsafe fn set<M: CoSimModel, A: Abi, T: Copy + Debug>(
                 };
                 check_writable(inst, var)?;
                 validate(value).map_err(|e| format!("{} = {value:?}: {e}", var.name))?;
+                var.check_bounds(value.number())
+                    .map_err(|e| format!("{} = {value:?}: {e}", var.name))?;
                 touches_parameter |= var.causality == Causality::Parameter;
             }
             for (&vr, &value) in vrs.iter().zip(vals) {
@@ -216,6 +218,37 @@ pub unsafe fn absent_type<M: CoSimModel, A: Abi>(
             }
             Ok(Status::Ok)
         })
+    }
+}
+
+/// A C value as the number a declared bound compares with.
+pub trait Number: Copy {
+    /// The value as `f64` (exact for every `i32`; a Boolean as 0 or 1).
+    fn number(self) -> f64;
+}
+
+impl Number for f64 {
+    fn number(self) -> f64 {
+        self
+    }
+}
+
+impl Number for i32 {
+    fn number(self) -> f64 {
+        f64::from(self)
+    }
+}
+
+impl Number for bool {
+    fn number(self) -> f64 {
+        f64::from(u8::from(self))
+    }
+}
+
+/// FMI 3.0's `fmi3Boolean` as it crosses the C ABI.
+impl Number for u8 {
+    fn number(self) -> f64 {
+        f64::from(self)
     }
 }
 

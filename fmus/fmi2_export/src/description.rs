@@ -77,6 +77,8 @@ fn scalar_variable(row: &Row<'_>) -> ScalarVariable {
         unit_api::DataType::Real => {
             sv.real = Some(RealType {
                 unit: row.unit.map(str::to_owned),
+                min: row.bounds.map(|b| b.min),
+                max: row.bounds.map(|b| b.max),
                 start: match row.start {
                     Some(Start::Real(v)) => Some(v),
                     _ => None,
@@ -85,7 +87,10 @@ fn scalar_variable(row: &Row<'_>) -> ScalarVariable {
             })
         }
         unit_api::DataType::Integer => {
+            // Integer bounds are whole i32 numbers (checked by `VarTable::bounds`).
             sv.integer = Some(IntegerType {
+                min: row.bounds.map(|b| b.min as i32),
+                max: row.bounds.map(|b| b.max as i32),
                 start: match row.start {
                     Some(Start::Integer(v)) => Some(v),
                     _ => None,
@@ -167,14 +172,23 @@ fn describe<M: CoSimModel>(table: &VarTable<M>) -> ModelDescription {
     description
 }
 
+/// `min..max` of a variable as the GUID hashes it (empty when unbounded).
+fn bounds_text(v: &fmi2_schema::ScalarVariable) -> String {
+    match (&v.real, &v.integer) {
+        (Some(r), _) => format!("{:?}..{:?}", r.min, r.max),
+        (_, Some(i)) => format!("{:?}..{:?}", i.min, i.max),
+        _ => String::new(),
+    }
+}
+
 /// The GUID: a 128-bit FNV-1a hash of the model name and of every variable's row (name,
-/// value reference, causality, variability, initial, type, unit, start, description), so any
+/// value reference, causality, variability, initial, type, unit, bounds, start, description), so any
 /// change of the interface changes it. Printed in the usual `{8-4-4-4-12}` form.
 fn guid_of(description: &ModelDescription) -> String {
     let mut canonical = description.model_name.clone();
     for v in description.variables() {
         canonical.push_str(&format!(
-            "\n{}|{}|{:?}|{:?}|{:?}|{:?}|{:?}|{:?}|{:?}",
+            "\n{}|{}|{:?}|{:?}|{:?}|{:?}|{:?}|{}|{:?}|{:?}",
             v.name,
             v.value_reference,
             v.causality,
@@ -182,6 +196,7 @@ fn guid_of(description: &ModelDescription) -> String {
             v.initial,
             v.data_type(),
             v.unit(),
+            bounds_text(v),
             v.start(),
             v.description
         ));

@@ -77,6 +77,14 @@ impl<M: CoSimModel> Default for ModelInfo<M> {
     }
 }
 
+/// A bound as its type writes it (`Int32` bounds are whole numbers).
+fn bound_text(row: &Row<'_>, value: f64) -> String {
+    match row.data_type {
+        unit_api::DataType::Integer => (value as i32).to_string(),
+        _ => value.to_string(),
+    }
+}
+
 /// A row as its type's element.
 fn variable(row: &Row<'_>) -> Variable {
     let attributes = Attributes {
@@ -87,6 +95,8 @@ fn variable(row: &Row<'_>) -> Variable {
         variability: Some(row.variability),
         initial: row.initial,
         unit: row.unit.map(str::to_owned),
+        min: row.bounds.map(|b| bound_text(row, b.min)),
+        max: row.bounds.map(|b| bound_text(row, b.max)),
         start: row.start.map(|start| start.to_string()),
     };
     match row.data_type {
@@ -110,6 +120,7 @@ fn describe<M: CoSimModel>(table: &VarTable<M>) -> ModelDescription {
             initial: None,
             unit: Some("s".into()),
             start: None,
+            ..Attributes::default()
         })))
         .collect();
     if let Some(clash) = table.vars().iter().find(|v| v.name == TIME) {
@@ -174,13 +185,13 @@ fn describe<M: CoSimModel>(table: &VarTable<M>) -> ModelDescription {
 
 /// The instantiation token: the fingerprint of the FMI version, the model name and every
 /// variable's row (name, value reference, type, causality, variability, initial, unit,
-/// start, description), so any change of the interface changes it.
+/// bounds, start, description), so any change of the interface changes it.
 fn token_of(description: &ModelDescription) -> String {
     let mut canonical = format!("FMI 3.0\n{}", description.model_name);
     for v in description.variables() {
         let a = v.attributes();
         canonical.push_str(&format!(
-            "\n{}|{}|{}|{:?}|{:?}|{:?}|{:?}|{:?}|{:?}",
+            "\n{}|{}|{}|{:?}|{:?}|{:?}|{:?}|{:?}..{:?}|{:?}|{:?}",
             a.name,
             a.value_reference,
             v.type_name(),
@@ -188,6 +199,8 @@ fn token_of(description: &ModelDescription) -> String {
             a.variability,
             a.initial,
             a.unit,
+            a.min,
+            a.max,
             a.start,
             a.description
         ));

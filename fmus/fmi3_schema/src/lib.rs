@@ -11,6 +11,8 @@
 //! ignored when read.
 #![forbid(unsafe_code)]
 
+mod checks;
+
 use serde::{Deserialize, Serialize};
 
 pub use fmi_schema_common::{
@@ -24,6 +26,9 @@ pub enum SchemaError {
     /// The text is not well-formed XML or does not match the FMI 3.0 schema.
     #[error("modelDescription.xml does not match the FMI 3.0 schema: {0}")]
     Read(#[from] quick_xml::DeError),
+    /// The XML matches the schema's shape but a value breaks its type (see `checks`).
+    #[error("modelDescription.xml breaks the FMI 3.0 schema: {0}")]
+    Invalid(String),
     /// Serialization failed (a value that XML cannot carry).
     #[error("cannot write modelDescription.xml: {0}")]
     Write(#[from] quick_xml::SeError),
@@ -119,7 +124,9 @@ pub struct ModelDescription {
 impl ModelDescription {
     /// Parse a `modelDescription.xml` text.
     pub fn from_xml(xml: &str) -> Result<Self, SchemaError> {
-        Ok(fmi_schema_common::from_xml(xml)?)
+        let md = fmi_schema_common::from_xml(xml)?;
+        checks::check(&md)?;
+        Ok(md)
     }
 
     /// Write the description as an indented XML document with declaration.
@@ -356,6 +363,12 @@ pub struct Attributes {
     /// Unit (floats only).
     #[serde(rename = "@unit", default, skip_serializing_if = "Option::is_none")]
     pub unit: Option<String>,
+    /// Lower bound as written (numeric types).
+    #[serde(rename = "@min", default, skip_serializing_if = "Option::is_none")]
+    pub min: Option<String>,
+    /// Upper bound as written (numeric types).
+    #[serde(rename = "@max", default, skip_serializing_if = "Option::is_none")]
+    pub max: Option<String>,
     /// Start value as written (scalars; `x[1]`-style names keep every variable scalar).
     #[serde(rename = "@start", default, skip_serializing_if = "Option::is_none")]
     pub start: Option<String>,

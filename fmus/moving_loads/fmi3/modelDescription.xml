@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="moving_loads" instantiationToken="{5363da53-db51-8dcc-a98c-a7c782ac840f}" description="Up to ten constant point loads moving at constant speed" version="0.1.0" generationTool="bridge-cosim fmi3-export" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="moving_loads" instantiationToken="{48257524-a71f-3500-5485-f743afa1ea95}" description="Up to ten constant point loads moving at constant speed" version="0.1.0" generationTool="bridge-cosim fmi3-export" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="moving_loads" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
     <Unit name="N">
@@ -22,38 +22,38 @@
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="2" stepSize="0.001"/>
   <ModelVariables>
-    <Float64 name="speed" valueReference="0" description="Speed of the loads along x (&gt;= 0)" causality="parameter" variability="fixed" initial="exact" unit="m/s" start="17.8816"/>
-    <Float64 name="x0" valueReference="1" description="Position of the reference point at t = 0" causality="parameter" variability="fixed" initial="exact" unit="m" start="0"/>
-    <Float64 name="offset[1]" valueReference="2" description="Load position relative to the reference point" causality="parameter" variability="fixed" initial="exact" unit="m" start="0"/>
-    <Float64 name="offset[2]" valueReference="3" description="Load position relative to the reference point" causality="parameter" variability="fixed" initial="exact" unit="m" start="0"/>
-    <Float64 name="offset[3]" valueReference="4" description="Load position relative to the reference point" causality="parameter" variability="fixed" initial="exact" unit="m" start="0"/>
-    <Float64 name="offset[4]" valueReference="5" description="Load position relative to the reference point" causality="parameter" variability="fixed" initial="exact" unit="m" start="0"/>
-    <Float64 name="offset[5]" valueReference="6" description="Load position relative to the reference point" causality="parameter" variability="fixed" initial="exact" unit="m" start="0"/>
-    <Float64 name="offset[6]" valueReference="7" description="Load position relative to the reference point" causality="parameter" variability="fixed" initial="exact" unit="m" start="0"/>
-    <Float64 name="offset[7]" valueReference="8" description="Load position relative to the reference point" causality="parameter" variability="fixed" initial="exact" unit="m" start="0"/>
-    <Float64 name="offset[8]" valueReference="9" description="Load position relative to the reference point" causality="parameter" variability="fixed" initial="exact" unit="m" start="0"/>
-    <Float64 name="offset[9]" valueReference="10" description="Load position relative to the reference point" causality="parameter" variability="fixed" initial="exact" unit="m" start="0"/>
-    <Float64 name="offset[10]" valueReference="11" description="Load position relative to the reference point" causality="parameter" variability="fixed" initial="exact" unit="m" start="0"/>
-    <Float64 name="lateral[1]" valueReference="12" description="Lateral position of the load (+y left)" causality="parameter" variability="fixed" initial="exact" unit="m" start="0"/>
-    <Float64 name="lateral[2]" valueReference="13" description="Lateral position of the load (+y left)" causality="parameter" variability="fixed" initial="exact" unit="m" start="0"/>
-    <Float64 name="lateral[3]" valueReference="14" description="Lateral position of the load (+y left)" causality="parameter" variability="fixed" initial="exact" unit="m" start="0"/>
-    <Float64 name="lateral[4]" valueReference="15" description="Lateral position of the load (+y left)" causality="parameter" variability="fixed" initial="exact" unit="m" start="0"/>
-    <Float64 name="lateral[5]" valueReference="16" description="Lateral position of the load (+y left)" causality="parameter" variability="fixed" initial="exact" unit="m" start="0"/>
-    <Float64 name="lateral[6]" valueReference="17" description="Lateral position of the load (+y left)" causality="parameter" variability="fixed" initial="exact" unit="m" start="0"/>
-    <Float64 name="lateral[7]" valueReference="18" description="Lateral position of the load (+y left)" causality="parameter" variability="fixed" initial="exact" unit="m" start="0"/>
-    <Float64 name="lateral[8]" valueReference="19" description="Lateral position of the load (+y left)" causality="parameter" variability="fixed" initial="exact" unit="m" start="0"/>
-    <Float64 name="lateral[9]" valueReference="20" description="Lateral position of the load (+y left)" causality="parameter" variability="fixed" initial="exact" unit="m" start="0"/>
-    <Float64 name="lateral[10]" valueReference="21" description="Lateral position of the load (+y left)" causality="parameter" variability="fixed" initial="exact" unit="m" start="0"/>
-    <Float64 name="force[1]" valueReference="22" description="Force of the load (down; 0 = no load)" causality="parameter" variability="fixed" initial="exact" unit="N" start="44482.216152605"/>
-    <Float64 name="force[2]" valueReference="23" description="Force of the load (down; 0 = no load)" causality="parameter" variability="fixed" initial="exact" unit="N" start="0"/>
-    <Float64 name="force[3]" valueReference="24" description="Force of the load (down; 0 = no load)" causality="parameter" variability="fixed" initial="exact" unit="N" start="0"/>
-    <Float64 name="force[4]" valueReference="25" description="Force of the load (down; 0 = no load)" causality="parameter" variability="fixed" initial="exact" unit="N" start="0"/>
-    <Float64 name="force[5]" valueReference="26" description="Force of the load (down; 0 = no load)" causality="parameter" variability="fixed" initial="exact" unit="N" start="0"/>
-    <Float64 name="force[6]" valueReference="27" description="Force of the load (down; 0 = no load)" causality="parameter" variability="fixed" initial="exact" unit="N" start="0"/>
-    <Float64 name="force[7]" valueReference="28" description="Force of the load (down; 0 = no load)" causality="parameter" variability="fixed" initial="exact" unit="N" start="0"/>
-    <Float64 name="force[8]" valueReference="29" description="Force of the load (down; 0 = no load)" causality="parameter" variability="fixed" initial="exact" unit="N" start="0"/>
-    <Float64 name="force[9]" valueReference="30" description="Force of the load (down; 0 = no load)" causality="parameter" variability="fixed" initial="exact" unit="N" start="0"/>
-    <Float64 name="force[10]" valueReference="31" description="Force of the load (down; 0 = no load)" causality="parameter" variability="fixed" initial="exact" unit="N" start="0"/>
+    <Float64 name="speed" valueReference="0" description="Speed of the loads along x (&gt;= 0)" causality="parameter" variability="fixed" initial="exact" unit="m/s" min="-10000" max="10000" start="17.8816"/>
+    <Float64 name="x0" valueReference="1" description="Position of the reference point at t = 0" causality="parameter" variability="fixed" initial="exact" unit="m" min="-1000000" max="1000000" start="0"/>
+    <Float64 name="offset[1]" valueReference="2" description="Load position relative to the reference point" causality="parameter" variability="fixed" initial="exact" unit="m" min="-1000000" max="1000000" start="0"/>
+    <Float64 name="offset[2]" valueReference="3" description="Load position relative to the reference point" causality="parameter" variability="fixed" initial="exact" unit="m" min="-1000000" max="1000000" start="0"/>
+    <Float64 name="offset[3]" valueReference="4" description="Load position relative to the reference point" causality="parameter" variability="fixed" initial="exact" unit="m" min="-1000000" max="1000000" start="0"/>
+    <Float64 name="offset[4]" valueReference="5" description="Load position relative to the reference point" causality="parameter" variability="fixed" initial="exact" unit="m" min="-1000000" max="1000000" start="0"/>
+    <Float64 name="offset[5]" valueReference="6" description="Load position relative to the reference point" causality="parameter" variability="fixed" initial="exact" unit="m" min="-1000000" max="1000000" start="0"/>
+    <Float64 name="offset[6]" valueReference="7" description="Load position relative to the reference point" causality="parameter" variability="fixed" initial="exact" unit="m" min="-1000000" max="1000000" start="0"/>
+    <Float64 name="offset[7]" valueReference="8" description="Load position relative to the reference point" causality="parameter" variability="fixed" initial="exact" unit="m" min="-1000000" max="1000000" start="0"/>
+    <Float64 name="offset[8]" valueReference="9" description="Load position relative to the reference point" causality="parameter" variability="fixed" initial="exact" unit="m" min="-1000000" max="1000000" start="0"/>
+    <Float64 name="offset[9]" valueReference="10" description="Load position relative to the reference point" causality="parameter" variability="fixed" initial="exact" unit="m" min="-1000000" max="1000000" start="0"/>
+    <Float64 name="offset[10]" valueReference="11" description="Load position relative to the reference point" causality="parameter" variability="fixed" initial="exact" unit="m" min="-1000000" max="1000000" start="0"/>
+    <Float64 name="lateral[1]" valueReference="12" description="Lateral position of the load (+y left)" causality="parameter" variability="fixed" initial="exact" unit="m" min="-1000000" max="1000000" start="0"/>
+    <Float64 name="lateral[2]" valueReference="13" description="Lateral position of the load (+y left)" causality="parameter" variability="fixed" initial="exact" unit="m" min="-1000000" max="1000000" start="0"/>
+    <Float64 name="lateral[3]" valueReference="14" description="Lateral position of the load (+y left)" causality="parameter" variability="fixed" initial="exact" unit="m" min="-1000000" max="1000000" start="0"/>
+    <Float64 name="lateral[4]" valueReference="15" description="Lateral position of the load (+y left)" causality="parameter" variability="fixed" initial="exact" unit="m" min="-1000000" max="1000000" start="0"/>
+    <Float64 name="lateral[5]" valueReference="16" description="Lateral position of the load (+y left)" causality="parameter" variability="fixed" initial="exact" unit="m" min="-1000000" max="1000000" start="0"/>
+    <Float64 name="lateral[6]" valueReference="17" description="Lateral position of the load (+y left)" causality="parameter" variability="fixed" initial="exact" unit="m" min="-1000000" max="1000000" start="0"/>
+    <Float64 name="lateral[7]" valueReference="18" description="Lateral position of the load (+y left)" causality="parameter" variability="fixed" initial="exact" unit="m" min="-1000000" max="1000000" start="0"/>
+    <Float64 name="lateral[8]" valueReference="19" description="Lateral position of the load (+y left)" causality="parameter" variability="fixed" initial="exact" unit="m" min="-1000000" max="1000000" start="0"/>
+    <Float64 name="lateral[9]" valueReference="20" description="Lateral position of the load (+y left)" causality="parameter" variability="fixed" initial="exact" unit="m" min="-1000000" max="1000000" start="0"/>
+    <Float64 name="lateral[10]" valueReference="21" description="Lateral position of the load (+y left)" causality="parameter" variability="fixed" initial="exact" unit="m" min="-1000000" max="1000000" start="0"/>
+    <Float64 name="force[1]" valueReference="22" description="Force of the load (down; 0 = no load)" causality="parameter" variability="fixed" initial="exact" unit="N" min="-10000000000" max="10000000000" start="44482.216152605"/>
+    <Float64 name="force[2]" valueReference="23" description="Force of the load (down; 0 = no load)" causality="parameter" variability="fixed" initial="exact" unit="N" min="-10000000000" max="10000000000" start="0"/>
+    <Float64 name="force[3]" valueReference="24" description="Force of the load (down; 0 = no load)" causality="parameter" variability="fixed" initial="exact" unit="N" min="-10000000000" max="10000000000" start="0"/>
+    <Float64 name="force[4]" valueReference="25" description="Force of the load (down; 0 = no load)" causality="parameter" variability="fixed" initial="exact" unit="N" min="-10000000000" max="10000000000" start="0"/>
+    <Float64 name="force[5]" valueReference="26" description="Force of the load (down; 0 = no load)" causality="parameter" variability="fixed" initial="exact" unit="N" min="-10000000000" max="10000000000" start="0"/>
+    <Float64 name="force[6]" valueReference="27" description="Force of the load (down; 0 = no load)" causality="parameter" variability="fixed" initial="exact" unit="N" min="-10000000000" max="10000000000" start="0"/>
+    <Float64 name="force[7]" valueReference="28" description="Force of the load (down; 0 = no load)" causality="parameter" variability="fixed" initial="exact" unit="N" min="-10000000000" max="10000000000" start="0"/>
+    <Float64 name="force[8]" valueReference="29" description="Force of the load (down; 0 = no load)" causality="parameter" variability="fixed" initial="exact" unit="N" min="-10000000000" max="10000000000" start="0"/>
+    <Float64 name="force[9]" valueReference="30" description="Force of the load (down; 0 = no load)" causality="parameter" variability="fixed" initial="exact" unit="N" min="-10000000000" max="10000000000" start="0"/>
+    <Float64 name="force[10]" valueReference="31" description="Force of the load (down; 0 = no load)" causality="parameter" variability="fixed" initial="exact" unit="N" min="-10000000000" max="10000000000" start="0"/>
     <Float64 name="x[1]" valueReference="32" description="Position of the load along x" causality="output" variability="continuous" initial="calculated" unit="m"/>
     <Float64 name="x[2]" valueReference="33" description="Position of the load along x" causality="output" variability="continuous" initial="calculated" unit="m"/>
     <Float64 name="x[3]" valueReference="34" description="Position of the load along x" causality="output" variability="continuous" initial="calculated" unit="m"/>

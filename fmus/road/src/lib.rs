@@ -156,7 +156,14 @@ impl CoSimModel for RoadUnit {
                     table.boolean_parameter(p.name, p.description, get, set)
                 }
             });
+        // Codes and counts: their ranges (the Reals have their units' envelopes).
+        let max_samples = f64::from(i32::try_from(road_model::MAX_SAMPLES).unwrap_or(i32::MAX));
         table
+            .bounds("iso_class", 0.0, 8.0)
+            .bounds("method", 1.0, 2.0)
+            .bounds("samples", 2.0, max_samples)
+            .bounds("seed", 0.0, f64::from(i32::MAX))
+            .bounds("tracks", 1.0, 2.0)
             .inputs(
                 "x",
                 WHEELS,

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="truck_hs20" instantiationToken="{c970ac93-b2e3-bab2-dd6b-bcd221ff459d}" description="AASHTO HS20-44 tractor-semitrailer, 12 coordinates, leaf-spring friction, tires that can lift off (dissertation ch. IV, appendix A)" version="0.1.0" generationTool="bridge-cosim fmi3-export" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="truck_hs20" instantiationToken="{42f6aef0-7fbd-03f7-13f8-972361dc9f49}" description="AASHTO HS20-44 tractor-semitrailer, 12 coordinates, leaf-spring friction, tires that can lift off (dissertation ch. IV, appendix A)" version="0.1.0" generationTool="bridge-cosim fmi3-export" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="truck_hs20" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="1" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
     <Unit name="N">
@@ -37,67 +37,67 @@
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="3.5" stepSize="0.001"/>
   <ModelVariables>
-    <Float64 name="m_t1" valueReference="0" description="tractor mass (mt1)" causality="parameter" variability="fixed" initial="exact" unit="kg" start="2611.1411135249627"/>
-    <Float64 name="I_roll_t1" valueReference="1" description="tractor roll inertia (Ixt1)" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" start="2021.0771410391683"/>
-    <Float64 name="I_pitch_t1" valueReference="2" description="tractor pitch inertia (Izt1)" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" start="8542.005587154388"/>
-    <Float64 name="m_t2" valueReference="3" description="semitrailer mass (mt2)" causality="parameter" variability="fixed" initial="exact" unit="kg" start="26106.157330192236"/>
-    <Float64 name="I_roll_t2" valueReference="4" description="semitrailer roll inertia (Ixt2)" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" start="33145.96384493031"/>
-    <Float64 name="I_pitch_t2" valueReference="5" description="semitrailer pitch inertia (Izt2)" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" start="181176.48363274767"/>
-    <Float64 name="m_a1" valueReference="6" description="steer axle mass (ma1)" causality="parameter" variability="fixed" initial="exact" unit="kg" start="978.959009027803"/>
-    <Float64 name="m_a2" valueReference="7" description="tractor axle mass (ma2)" causality="parameter" variability="fixed" initial="exact" unit="kg" start="1632.1821044971598"/>
-    <Float64 name="m_a3" valueReference="8" description="trailer axle mass (ma3)" causality="parameter" variability="fixed" initial="exact" unit="kg" start="1304.694922586249"/>
-    <Float64 name="I_roll_a1" valueReference="9" description="steer axle roll inertia (Ixa1)" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" start="492.6364515262143"/>
-    <Float64 name="I_roll_a2" valueReference="10" description="tractor axle roll inertia (Ixa2)" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" start="821.0562331505294"/>
-    <Float64 name="I_roll_a3" valueReference="11" description="trailer axle roll inertia (Ixa3)" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" start="656.8531214281135"/>
-    <Float64 name="L1" valueReference="12" description="steer to tractor axle" causality="parameter" variability="fixed" initial="exact" unit="m" start="4.2672"/>
-    <Float64 name="L2" valueReference="13" description="tractor to trailer axle" causality="parameter" variability="fixed" initial="exact" unit="m" start="4.2672"/>
-    <Float64 name="L3" valueReference="14" description="steer axle to tractor centre of mass" causality="parameter" variability="fixed" initial="exact" unit="m" start="1.6983456000000001"/>
-    <Float64 name="L4" valueReference="15" description="tractor axle to tractor centre of mass" causality="parameter" variability="fixed" initial="exact" unit="m" start="2.5688543999999998"/>
-    <Float64 name="L5" valueReference="16" description="pivot to tractor centre of mass (pivot behind)" causality="parameter" variability="fixed" initial="exact" unit="m" start="2.2146768"/>
-    <Float64 name="L6" valueReference="17" description="pivot to trailer axle" causality="parameter" variability="fixed" initial="exact" unit="m" start="4.6213776"/>
-    <Float64 name="L7" valueReference="18" description="pivot to semitrailer centre of mass" causality="parameter" variability="fixed" initial="exact" unit="m" start="2.3384256"/>
-    <Float64 name="L8" valueReference="19" description="trailer axle to semitrailer centre of mass" causality="parameter" variability="fixed" initial="exact" unit="m" start="2.282952"/>
-    <Float64 name="S1" valueReference="20" description="suspension spacing, steer axle" causality="parameter" variability="fixed" initial="exact" unit="m" start="1.1176"/>
-    <Float64 name="S2" valueReference="21" description="suspension spacing, tractor axle" causality="parameter" variability="fixed" initial="exact" unit="m" start="0.9144"/>
-    <Float64 name="S3" valueReference="22" description="suspension spacing, trailer axle" causality="parameter" variability="fixed" initial="exact" unit="m" start="0.9144"/>
-    <Float64 name="D1" valueReference="23" description="wheel spacing, steer axle" causality="parameter" variability="fixed" initial="exact" unit="m" start="1.7271999999999998"/>
-    <Float64 name="D2" valueReference="24" description="wheel spacing, tractor axle" causality="parameter" variability="fixed" initial="exact" unit="m" start="1.8288"/>
-    <Float64 name="D3" valueReference="25" description="wheel spacing, trailer axle" causality="parameter" variability="fixed" initial="exact" unit="m" start="1.8288"/>
-    <Float64 name="K_sy[1]" valueReference="26" description="suspension stiffness Ksy1 (steer left)" causality="parameter" variability="fixed" initial="exact" unit="N/m" start="242550.66681636978"/>
-    <Float64 name="K_sy[2]" valueReference="27" description="suspension stiffness Ksy2 (steer right)" causality="parameter" variability="fixed" initial="exact" unit="N/m" start="242550.66681636978"/>
-    <Float64 name="K_sy[3]" valueReference="28" description="suspension stiffness Ksy3 (tractor left)" causality="parameter" variability="fixed" initial="exact" unit="N/m" start="1902753.0649529658"/>
-    <Float64 name="K_sy[4]" valueReference="29" description="suspension stiffness Ksy4 (tractor right)" causality="parameter" variability="fixed" initial="exact" unit="N/m" start="1902753.0649529658"/>
-    <Float64 name="K_sy[5]" valueReference="30" description="suspension stiffness Ksy5 (trailer left)" causality="parameter" variability="fixed" initial="exact" unit="N/m" start="1968600.755005641"/>
-    <Float64 name="K_sy[6]" valueReference="31" description="suspension stiffness Ksy6 (trailer right)" causality="parameter" variability="fixed" initial="exact" unit="N/m" start="1968600.755005641"/>
-    <Float64 name="C_sy[1]" valueReference="32" description="suspension damping Dsy1" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" start="2189.0854405809546"/>
-    <Float64 name="C_sy[2]" valueReference="33" description="suspension damping Dsy2" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" start="2189.0854405809546"/>
-    <Float64 name="C_sy[3]" valueReference="34" description="suspension damping Dsy3" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" start="7442.890497975246"/>
-    <Float64 name="C_sy[4]" valueReference="35" description="suspension damping Dsy4" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" start="7442.890497975246"/>
-    <Float64 name="C_sy[5]" valueReference="36" description="suspension damping Dsy5" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" start="7180.200245105531"/>
-    <Float64 name="C_sy[6]" valueReference="37" description="suspension damping Dsy6" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" start="7180.200245105531"/>
-    <Float64 name="F_fric[1]" valueReference="38" description="leaf-spring friction Fy1" causality="parameter" variability="fixed" initial="exact" unit="N" start="1334.46648457815"/>
-    <Float64 name="F_fric[2]" valueReference="39" description="leaf-spring friction Fy2" causality="parameter" variability="fixed" initial="exact" unit="N" start="1334.46648457815"/>
-    <Float64 name="F_fric[3]" valueReference="40" description="leaf-spring friction Fy3" causality="parameter" variability="fixed" initial="exact" unit="N" start="14234.309168833599"/>
-    <Float64 name="F_fric[4]" valueReference="41" description="leaf-spring friction Fy4" causality="parameter" variability="fixed" initial="exact" unit="N" start="14234.309168833599"/>
-    <Float64 name="F_fric[5]" valueReference="42" description="leaf-spring friction Fy5" causality="parameter" variability="fixed" initial="exact" unit="N" start="14234.309168833599"/>
-    <Float64 name="F_fric[6]" valueReference="43" description="leaf-spring friction Fy6" causality="parameter" variability="fixed" initial="exact" unit="N" start="14234.309168833599"/>
-    <Float64 name="K_ty[1]" valueReference="44" description="tire stiffness Kty1" causality="parameter" variability="fixed" initial="exact" unit="N/m" start="874933.668891396"/>
-    <Float64 name="K_ty[2]" valueReference="45" description="tire stiffness Kty2" causality="parameter" variability="fixed" initial="exact" unit="N/m" start="874933.668891396"/>
-    <Float64 name="K_ty[3]" valueReference="46" description="tire stiffness Kty3" causality="parameter" variability="fixed" initial="exact" unit="N/m" start="3502536.7049295274"/>
-    <Float64 name="K_ty[4]" valueReference="47" description="tire stiffness Kty4" causality="parameter" variability="fixed" initial="exact" unit="N/m" start="3502536.7049295274"/>
-    <Float64 name="K_ty[5]" valueReference="48" description="tire stiffness Kty5" causality="parameter" variability="fixed" initial="exact" unit="N/m" start="3506739.748975443"/>
-    <Float64 name="K_ty[6]" valueReference="49" description="tire stiffness Kty6" causality="parameter" variability="fixed" initial="exact" unit="N/m" start="3506739.748975443"/>
-    <Float64 name="C_ty[1]" valueReference="50" description="tire damping Dty1" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" start="0"/>
-    <Float64 name="C_ty[2]" valueReference="51" description="tire damping Dty2" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" start="0"/>
-    <Float64 name="C_ty[3]" valueReference="52" description="tire damping Dty3" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" start="0"/>
-    <Float64 name="C_ty[4]" valueReference="53" description="tire damping Dty4" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" start="0"/>
-    <Float64 name="C_ty[5]" valueReference="54" description="tire damping Dty5" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" start="0"/>
-    <Float64 name="C_ty[6]" valueReference="55" description="tire damping Dty6" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" start="0"/>
-    <Float64 name="speed" valueReference="56" description="forward speed" causality="parameter" variability="fixed" initial="exact" unit="m/s" start="20"/>
-    <Float64 name="x0" valueReference="57" description="steer axle position along the road at t = 0" causality="parameter" variability="fixed" initial="exact" unit="m" start="0"/>
-    <Float64 name="y0" valueReference="58" description="lateral offset of the truck centre line, +y left" causality="parameter" variability="fixed" initial="exact" unit="m" start="0"/>
-    <Float64 name="friction_beta" valueReference="59" description="leaf-spring friction stick length (stick stiffness Fy/beta)" causality="parameter" variability="fixed" initial="exact" unit="m" start="0.00005"/>
-    <Float64 name="max_substep" valueReference="60" description="largest internal integration sub-step" causality="parameter" variability="fixed" initial="exact" unit="s" start="0.00025"/>
+    <Float64 name="m_t1" valueReference="0" description="tractor mass (mt1)" causality="parameter" variability="fixed" initial="exact" unit="kg" min="0" max="1000000000" start="2611.1411135249627"/>
+    <Float64 name="I_roll_t1" valueReference="1" description="tractor roll inertia (Ixt1)" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="0" max="1000000000000" start="2021.0771410391683"/>
+    <Float64 name="I_pitch_t1" valueReference="2" description="tractor pitch inertia (Izt1)" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="0" max="1000000000000" start="8542.005587154388"/>
+    <Float64 name="m_t2" valueReference="3" description="semitrailer mass (mt2)" causality="parameter" variability="fixed" initial="exact" unit="kg" min="0" max="1000000000" start="26106.157330192236"/>
+    <Float64 name="I_roll_t2" valueReference="4" description="semitrailer roll inertia (Ixt2)" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="0" max="1000000000000" start="33145.96384493031"/>
+    <Float64 name="I_pitch_t2" valueReference="5" description="semitrailer pitch inertia (Izt2)" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="0" max="1000000000000" start="181176.48363274767"/>
+    <Float64 name="m_a1" valueReference="6" description="steer axle mass (ma1)" causality="parameter" variability="fixed" initial="exact" unit="kg" min="0" max="1000000000" start="978.959009027803"/>
+    <Float64 name="m_a2" valueReference="7" description="tractor axle mass (ma2)" causality="parameter" variability="fixed" initial="exact" unit="kg" min="0" max="1000000000" start="1632.1821044971598"/>
+    <Float64 name="m_a3" valueReference="8" description="trailer axle mass (ma3)" causality="parameter" variability="fixed" initial="exact" unit="kg" min="0" max="1000000000" start="1304.694922586249"/>
+    <Float64 name="I_roll_a1" valueReference="9" description="steer axle roll inertia (Ixa1)" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="0" max="1000000000000" start="492.6364515262143"/>
+    <Float64 name="I_roll_a2" valueReference="10" description="tractor axle roll inertia (Ixa2)" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="0" max="1000000000000" start="821.0562331505294"/>
+    <Float64 name="I_roll_a3" valueReference="11" description="trailer axle roll inertia (Ixa3)" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="0" max="1000000000000" start="656.8531214281135"/>
+    <Float64 name="L1" valueReference="12" description="steer to tractor axle" causality="parameter" variability="fixed" initial="exact" unit="m" min="-1000000" max="1000000" start="4.2672"/>
+    <Float64 name="L2" valueReference="13" description="tractor to trailer axle" causality="parameter" variability="fixed" initial="exact" unit="m" min="-1000000" max="1000000" start="4.2672"/>
+    <Float64 name="L3" valueReference="14" description="steer axle to tractor centre of mass" causality="parameter" variability="fixed" initial="exact" unit="m" min="-1000000" max="1000000" start="1.6983456000000001"/>
+    <Float64 name="L4" valueReference="15" description="tractor axle to tractor centre of mass" causality="parameter" variability="fixed" initial="exact" unit="m" min="-1000000" max="1000000" start="2.5688543999999998"/>
+    <Float64 name="L5" valueReference="16" description="pivot to tractor centre of mass (pivot behind)" causality="parameter" variability="fixed" initial="exact" unit="m" min="-1000000" max="1000000" start="2.2146768"/>
+    <Float64 name="L6" valueReference="17" description="pivot to trailer axle" causality="parameter" variability="fixed" initial="exact" unit="m" min="-1000000" max="1000000" start="4.6213776"/>
+    <Float64 name="L7" valueReference="18" description="pivot to semitrailer centre of mass" causality="parameter" variability="fixed" initial="exact" unit="m" min="-1000000" max="1000000" start="2.3384256"/>
+    <Float64 name="L8" valueReference="19" description="trailer axle to semitrailer centre of mass" causality="parameter" variability="fixed" initial="exact" unit="m" min="-1000000" max="1000000" start="2.282952"/>
+    <Float64 name="S1" valueReference="20" description="suspension spacing, steer axle" causality="parameter" variability="fixed" initial="exact" unit="m" min="-1000000" max="1000000" start="1.1176"/>
+    <Float64 name="S2" valueReference="21" description="suspension spacing, tractor axle" causality="parameter" variability="fixed" initial="exact" unit="m" min="-1000000" max="1000000" start="0.9144"/>
+    <Float64 name="S3" valueReference="22" description="suspension spacing, trailer axle" causality="parameter" variability="fixed" initial="exact" unit="m" min="-1000000" max="1000000" start="0.9144"/>
+    <Float64 name="D1" valueReference="23" description="wheel spacing, steer axle" causality="parameter" variability="fixed" initial="exact" unit="m" min="-1000000" max="1000000" start="1.7271999999999998"/>
+    <Float64 name="D2" valueReference="24" description="wheel spacing, tractor axle" causality="parameter" variability="fixed" initial="exact" unit="m" min="-1000000" max="1000000" start="1.8288"/>
+    <Float64 name="D3" valueReference="25" description="wheel spacing, trailer axle" causality="parameter" variability="fixed" initial="exact" unit="m" min="-1000000" max="1000000" start="1.8288"/>
+    <Float64 name="K_sy[1]" valueReference="26" description="suspension stiffness Ksy1 (steer left)" causality="parameter" variability="fixed" initial="exact" unit="N/m" min="0" max="10000000000000" start="242550.66681636978"/>
+    <Float64 name="K_sy[2]" valueReference="27" description="suspension stiffness Ksy2 (steer right)" causality="parameter" variability="fixed" initial="exact" unit="N/m" min="0" max="10000000000000" start="242550.66681636978"/>
+    <Float64 name="K_sy[3]" valueReference="28" description="suspension stiffness Ksy3 (tractor left)" causality="parameter" variability="fixed" initial="exact" unit="N/m" min="0" max="10000000000000" start="1902753.0649529658"/>
+    <Float64 name="K_sy[4]" valueReference="29" description="suspension stiffness Ksy4 (tractor right)" causality="parameter" variability="fixed" initial="exact" unit="N/m" min="0" max="10000000000000" start="1902753.0649529658"/>
+    <Float64 name="K_sy[5]" valueReference="30" description="suspension stiffness Ksy5 (trailer left)" causality="parameter" variability="fixed" initial="exact" unit="N/m" min="0" max="10000000000000" start="1968600.755005641"/>
+    <Float64 name="K_sy[6]" valueReference="31" description="suspension stiffness Ksy6 (trailer right)" causality="parameter" variability="fixed" initial="exact" unit="N/m" min="0" max="10000000000000" start="1968600.755005641"/>
+    <Float64 name="C_sy[1]" valueReference="32" description="suspension damping Dsy1" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" min="0" max="1000000000000" start="2189.0854405809546"/>
+    <Float64 name="C_sy[2]" valueReference="33" description="suspension damping Dsy2" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" min="0" max="1000000000000" start="2189.0854405809546"/>
+    <Float64 name="C_sy[3]" valueReference="34" description="suspension damping Dsy3" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" min="0" max="1000000000000" start="7442.890497975246"/>
+    <Float64 name="C_sy[4]" valueReference="35" description="suspension damping Dsy4" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" min="0" max="1000000000000" start="7442.890497975246"/>
+    <Float64 name="C_sy[5]" valueReference="36" description="suspension damping Dsy5" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" min="0" max="1000000000000" start="7180.200245105531"/>
+    <Float64 name="C_sy[6]" valueReference="37" description="suspension damping Dsy6" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" min="0" max="1000000000000" start="7180.200245105531"/>
+    <Float64 name="F_fric[1]" valueReference="38" description="leaf-spring friction Fy1" causality="parameter" variability="fixed" initial="exact" unit="N" min="-10000000000" max="10000000000" start="1334.46648457815"/>
+    <Float64 name="F_fric[2]" valueReference="39" description="leaf-spring friction Fy2" causality="parameter" variability="fixed" initial="exact" unit="N" min="-10000000000" max="10000000000" start="1334.46648457815"/>
+    <Float64 name="F_fric[3]" valueReference="40" description="leaf-spring friction Fy3" causality="parameter" variability="fixed" initial="exact" unit="N" min="-10000000000" max="10000000000" start="14234.309168833599"/>
+    <Float64 name="F_fric[4]" valueReference="41" description="leaf-spring friction Fy4" causality="parameter" variability="fixed" initial="exact" unit="N" min="-10000000000" max="10000000000" start="14234.309168833599"/>
+    <Float64 name="F_fric[5]" valueReference="42" description="leaf-spring friction Fy5" causality="parameter" variability="fixed" initial="exact" unit="N" min="-10000000000" max="10000000000" start="14234.309168833599"/>
+    <Float64 name="F_fric[6]" valueReference="43" description="leaf-spring friction Fy6" causality="parameter" variability="fixed" initial="exact" unit="N" min="-10000000000" max="10000000000" start="14234.309168833599"/>
+    <Float64 name="K_ty[1]" valueReference="44" description="tire stiffness Kty1" causality="parameter" variability="fixed" initial="exact" unit="N/m" min="0" max="10000000000000" start="874933.668891396"/>
+    <Float64 name="K_ty[2]" valueReference="45" description="tire stiffness Kty2" causality="parameter" variability="fixed" initial="exact" unit="N/m" min="0" max="10000000000000" start="874933.668891396"/>
+    <Float64 name="K_ty[3]" valueReference="46" description="tire stiffness Kty3" causality="parameter" variability="fixed" initial="exact" unit="N/m" min="0" max="10000000000000" start="3502536.7049295274"/>
+    <Float64 name="K_ty[4]" valueReference="47" description="tire stiffness Kty4" causality="parameter" variability="fixed" initial="exact" unit="N/m" min="0" max="10000000000000" start="3502536.7049295274"/>
+    <Float64 name="K_ty[5]" valueReference="48" description="tire stiffness Kty5" causality="parameter" variability="fixed" initial="exact" unit="N/m" min="0" max="10000000000000" start="3506739.748975443"/>
+    <Float64 name="K_ty[6]" valueReference="49" description="tire stiffness Kty6" causality="parameter" variability="fixed" initial="exact" unit="N/m" min="0" max="10000000000000" start="3506739.748975443"/>
+    <Float64 name="C_ty[1]" valueReference="50" description="tire damping Dty1" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" min="0" max="1000000000000" start="0"/>
+    <Float64 name="C_ty[2]" valueReference="51" description="tire damping Dty2" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" min="0" max="1000000000000" start="0"/>
+    <Float64 name="C_ty[3]" valueReference="52" description="tire damping Dty3" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" min="0" max="1000000000000" start="0"/>
+    <Float64 name="C_ty[4]" valueReference="53" description="tire damping Dty4" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" min="0" max="1000000000000" start="0"/>
+    <Float64 name="C_ty[5]" valueReference="54" description="tire damping Dty5" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" min="0" max="1000000000000" start="0"/>
+    <Float64 name="C_ty[6]" valueReference="55" description="tire damping Dty6" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" min="0" max="1000000000000" start="0"/>
+    <Float64 name="speed" valueReference="56" description="forward speed" causality="parameter" variability="fixed" initial="exact" unit="m/s" min="-10000" max="10000" start="20"/>
+    <Float64 name="x0" valueReference="57" description="steer axle position along the road at t = 0" causality="parameter" variability="fixed" initial="exact" unit="m" min="-1000000" max="1000000" start="0"/>
+    <Float64 name="y0" valueReference="58" description="lateral offset of the truck centre line, +y left" causality="parameter" variability="fixed" initial="exact" unit="m" min="-1000000" max="1000000" start="0"/>
+    <Float64 name="friction_beta" valueReference="59" description="leaf-spring friction stick length (stick stiffness Fy/beta)" causality="parameter" variability="fixed" initial="exact" unit="m" min="-1000000" max="1000000" start="0.00005"/>
+    <Float64 name="max_substep" valueReference="60" description="largest internal integration sub-step" causality="parameter" variability="fixed" initial="exact" unit="s" min="-1000000" max="1000000" start="0.00025"/>
     <Float64 name="z_road[1]" valueReference="61" description="Road elevation under the wheel (up)" causality="input" variability="continuous" unit="m" start="0"/>
     <Float64 name="z_road[2]" valueReference="62" description="Road elevation under the wheel (up)" causality="input" variability="continuous" unit="m" start="0"/>
     <Float64 name="z_road[3]" valueReference="63" description="Road elevation under the wheel (up)" causality="input" variability="continuous" unit="m" start="0"/>
@@ -146,8 +146,8 @@
     <Float64 name="phi_a2" valueReference="106" description="tractor axle roll, left side up +" causality="output" variability="continuous" initial="calculated" unit="rad"/>
     <Float64 name="z_a3" valueReference="107" description="trailer axle bounce, up +" causality="output" variability="continuous" initial="calculated" unit="m"/>
     <Float64 name="phi_a3" valueReference="108" description="trailer axle roll, left side up +" causality="output" variability="continuous" initial="calculated" unit="rad"/>
-    <Int32 name="coupling" valueReference="109" description="Tractor-semitrailer coupling: 1 = fifth wheel as a pivot constraint (derived from the energies, default); 2 = eq. 4.2 lever ratios with its sign errata corrected; 3 = eq. 4.2 as printed (not symmetric, unstable on rough roads)" causality="parameter" variability="fixed" initial="exact" start="1"/>
-    <Int32 name="friction_law" valueReference="110" description="Leaf-spring friction: 1 = elasto-plastic (default); 2 = +Fy sign(relative velocity) added to the spring force, as the dissertation states it" causality="parameter" variability="fixed" initial="exact" start="1"/>
+    <Int32 name="coupling" valueReference="109" description="Tractor-semitrailer coupling: 1 = fifth wheel as a pivot constraint (derived from the energies, default); 2 = eq. 4.2 lever ratios with its sign errata corrected; 3 = eq. 4.2 as printed (not symmetric, unstable on rough roads)" causality="parameter" variability="fixed" initial="exact" min="1" max="3" start="1"/>
+    <Int32 name="friction_law" valueReference="110" description="Leaf-spring friction: 1 = elasto-plastic (default); 2 = +Fy sign(relative velocity) added to the spring force, as the dissertation states it" causality="parameter" variability="fixed" initial="exact" min="1" max="2" start="1"/>
     <Float64 name="time" valueReference="111" description="Simulation time (the independent variable)" causality="independent" variability="continuous" unit="s"/>
   </ModelVariables>
   <ModelStructure>

@@ -190,6 +190,8 @@ impl CoSimModel for TruckUnit {
                 |m, _| m.coupling, |m, _, v| m.coupling = v)
             .integer_parameter("friction_law", "Leaf-spring friction: 1 = elasto-plastic (default); 2 = +Fy sign(relative velocity) added to the spring force, as the dissertation states it",
                 |m, _| m.friction_law, |m, _, v| m.friction_law = v)
+            .bounds("coupling", 1.0, 3.0)
+            .bounds("friction_law", 1.0, 2.0)
     }
 
     fn initialize(&mut self, _ctx: &mut Context<'_>, _start_time: f64) -> Result<(), ModelError> {

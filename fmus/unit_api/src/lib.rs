@@ -29,5 +29,6 @@ pub use fingerprint::fingerprint;
 pub use log::{Context, Level, LogCategory, LogSink};
 pub use model::{CoSimModel, Experiment, ModelError, Phase, StepOutcome};
 pub use variables::{
-    Access, Causality, DataType, Initial, RealGet, RealSet, Var, VarTable, Variability,
+    Access, Bounds, Budget, Causality, DataType, Initial, RealGet, RealSet, Var, VarTable,
+    Variability,
 };

@@ -144,9 +144,66 @@ pub struct Var<M> {
     /// outputs where it is false (FMI 2.0: `dependencies=""`), so importers need not assume
     /// algebraic loops through them.
     pub feedthrough: bool,
+    /// The values a master may set ([`VarTable::bounds`]): the exporter refuses any other
+    /// before the unit sees it and writes them as `min`/`max`. A Real parameter starts
+    /// with its unit's envelope ([`crate::units::envelope`]); an Integer parameter must
+    /// declare its own (the exporter refuses to describe a table where one does not).
+    /// `None` for outputs, inputs and Booleans.
+    pub bounds: Option<Bounds>,
+}
+
+/// The closed range `[min, max]` of a parameter.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Bounds {
+    /// Smallest value accepted.
+    pub min: f64,
+    /// Largest value accepted.
+    pub max: f64,
+}
+
+impl Bounds {
+    /// Does `value` lie in the range (NaN never does)?
+    pub fn contains(&self, value: f64) -> bool {
+        self.min <= value && value <= self.max
+    }
+}
+
+/// A product of Integer parameters that sizes what a unit allocates or computes (mesh
+/// elements, modes times loads …): declared with [`VarTable::budget`], checked by the
+/// exporter before the unit is built from the parameters, so that values each within their
+/// bounds cannot multiply into a 16 GB allocation or an hour of set-up.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Budget {
+    /// The parameters multiplied (names of table rows).
+    pub factors: Vec<String>,
+    /// Largest product accepted.
+    pub max: f64,
+    /// What the product counts, for messages (`"mesh elements"`).
+    pub what: &'static str,
 }
 
 impl<M> Var<M> {
+    /// The value of a Real or Integer row as `f64` (`None` for Booleans).
+    pub fn number(&self, model: &M) -> Option<f64> {
+        match self.access {
+            Access::Real { get, .. } => Some(get(model, self.element)),
+            Access::Integer { get, .. } => Some(f64::from(get(model, self.element))),
+            Access::Boolean { .. } => None,
+        }
+    }
+
+    /// Refuse a value outside the declared bounds, naming them (what to write after
+    /// `name = value: `).
+    pub fn check_bounds(&self, value: f64) -> Result<(), String> {
+        match self.bounds {
+            Some(b) if !b.contains(value) => Err(format!(
+                "outside its declared range [{}, {}] (min, max in modelDescription.xml)",
+                b.min, b.max
+            )),
+            _ => Ok(()),
+        }
+    }
+
     /// May a master write this variable at all?
     pub fn is_settable(&self) -> bool {
         self.access.is_writable()
@@ -169,11 +226,15 @@ impl<M> Var<M> {
 /// The ordered table of a unit's variables; value reference = index.
 pub struct VarTable<M> {
     vars: Vec<Var<M>>,
+    budgets: Vec<Budget>,
 }
 
 impl<M> Default for VarTable<M> {
     fn default() -> Self {
-        Self { vars: Vec::new() }
+        Self {
+            vars: Vec::new(),
+            budgets: Vec::new(),
+        }
     }
 }
 
@@ -212,16 +273,23 @@ impl<M> VarTable<M> {
         element: usize,
         access: Access<M>,
     ) -> Self {
+        let unit = (!unit.is_empty()).then_some(unit);
+        // A Real parameter starts with its unit's envelope; `bounds` narrows it.
+        let bounds = (causality == Causality::Parameter && access.data_type() == DataType::Real)
+            .then(|| crate::units::envelope(unit))
+            .flatten()
+            .map(|(min, max)| Bounds { min, max });
         self.vars.push(Var {
             name,
             description: description.to_owned(),
             causality,
             variability,
             initial,
-            unit: (!unit.is_empty()).then_some(unit),
+            unit,
             element,
             access,
             feedthrough: true,
+            bounds,
         });
         self
     }
@@ -432,11 +500,7 @@ impl<M> VarTable<M> {
     pub fn without_feedthrough(mut self, name: &str) -> Self {
         let mut found = false;
         for var in &mut self.vars {
-            let element_of = var
-                .name
-                .strip_prefix(name)
-                .is_some_and(|rest| rest.is_empty() || rest.starts_with('['));
-            if element_of && var.causality == Causality::Output {
+            if is_element_of(&var.name, name) && var.causality == Causality::Output {
                 var.feedthrough = false;
                 found = true;
             }
@@ -446,6 +510,107 @@ impl<M> VarTable<M> {
             "without_feedthrough({name:?}): no output of that name"
         );
         self
+    }
+
+    /// Declare the range `[min, max]` of the parameter `name` (a scalar, or every element
+    /// `name[i]` of an array). Panics (a mistake in the unit's table, caught by its tests) if
+    /// `name` is no Real or Integer parameter, if the range is empty or not finite, or if an
+    /// Integer's bounds are not whole numbers.
+    pub fn bounds(mut self, name: &str, min: f64, max: f64) -> Self {
+        assert!(
+            min.is_finite() && max.is_finite() && min <= max,
+            "bounds({name:?}, {min}, {max}): not a finite, non-empty range"
+        );
+        let mut found = false;
+        for var in self
+            .vars
+            .iter_mut()
+            .filter(|v| is_element_of(&v.name, name))
+        {
+            let integer = match var.access.data_type() {
+                DataType::Real => false,
+                DataType::Integer => true,
+                DataType::Boolean => panic!("bounds({name:?}): a Boolean has no range"),
+            };
+            assert!(
+                var.causality == Causality::Parameter,
+                "bounds({name:?}): not a parameter"
+            );
+            assert!(
+                !integer
+                    || (min.fract() == 0.0
+                        && max.fract() == 0.0
+                        && min >= f64::from(i32::MIN)
+                        && max <= f64::from(i32::MAX)),
+                "bounds({name:?}, {min}, {max}): an Integer's bounds are whole i32 numbers"
+            );
+            var.bounds = Some(Bounds { min, max });
+            found = true;
+        }
+        assert!(found, "bounds({name:?}): no variable of that name");
+        self
+    }
+
+    /// Declare that the product of the Integer parameters `factors` is at most `max` (see
+    /// [`Budget`]). Panics if a factor is no Integer parameter with bounds.
+    pub fn budget(mut self, factors: &[&str], max: f64, what: &'static str) -> Self {
+        for &factor in factors {
+            let ok = self.vars.iter().any(|v| {
+                v.name == factor
+                    && v.causality == Causality::Parameter
+                    && v.access.data_type() == DataType::Integer
+                    && v.bounds.is_some()
+            });
+            assert!(ok, "budget: {factor:?} is no bounded Integer parameter");
+        }
+        self.budgets.push(Budget {
+            factors: factors.iter().map(|f| (*f).to_owned()).collect(),
+            max,
+            what,
+        });
+        self
+    }
+
+    /// The declared budgets.
+    pub fn budgets(&self) -> &[Budget] {
+        &self.budgets
+    }
+
+    /// Check every parameter's bounds and every budget on the values of `model` (an
+    /// exporter runs it before the unit is built, and on a state read back from bytes); the
+    /// error names the variable, its value and the range, or the budget's product.
+    pub fn check_parameters(&self, model: &M) -> Result<(), String> {
+        for var in &self.vars {
+            if let Some(value) = var.number(model) {
+                var.check_bounds(value)
+                    .map_err(|e| format!("parameter {} = {value}: {e}", var.name))?;
+            }
+        }
+        for budget in &self.budgets {
+            let mut product = 1.0;
+            let mut terms = Vec::new();
+            for factor in &budget.factors {
+                let value = self
+                    .vars
+                    .iter()
+                    .find(|v| &v.name == factor)
+                    .and_then(|v| v.number(model))
+                    .unwrap_or(0.0);
+                product *= value;
+                terms.push(format!("{factor} = {value}"));
+            }
+            if product > budget.max {
+                return Err(format!(
+                    "parameters {}: {} = {product} {what} is more than the unit's budget \
+                     of {max} {what}",
+                    terms.join(", "),
+                    budget.factors.join(" × "),
+                    what = budget.what,
+                    max = budget.max,
+                ));
+            }
+        }
+        Ok(())
     }
 
     /// An array of Real calculated parameters, fixed once initialization computed them.
@@ -460,6 +625,12 @@ impl<M> VarTable<M> {
         let access = Access::Real { get, set: None };
         self.push_array(name, count, CALCULATED_PARAMETER, unit, description, access)
     }
+}
+
+/// Is `var` the scalar `name` or an element `name[i]`?
+fn is_element_of(var: &str, name: &str) -> bool {
+    var.strip_prefix(name)
+        .is_some_and(|rest| rest.is_empty() || rest.starts_with('['))
 }
 
 type Kind = (Causality, Variability, Option<Initial>);

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="vehicle" instantiationToken="{26af12e1-c399-b525-c8af-09884191d7f9}" description="Rigid-body road vehicle with 1 to 5 axles: body bounce, pitch and roll, wheel masses, suspensions and tires that can lift off" version="0.1.0" generationTool="bridge-cosim fmi3-export" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="vehicle" instantiationToken="{21aa4d5c-cce2-763e-6000-dbe2bf06ccec}" description="Rigid-body road vehicle with 1 to 5 axles: body bounce, pitch and roll, wheel masses, suspensions and tires that can lift off" version="0.1.0" generationTool="bridge-cosim fmi3-export" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="vehicle" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
     <Unit name="N">
@@ -40,48 +40,48 @@
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="2" stepSize="0.001"/>
   <ModelVariables>
-    <Int32 name="axles" valueReference="0" description="Number of axles, 1..5 (two wheels each: axle k has wheels 2k-1 left, 2k right)" causality="parameter" variability="fixed" initial="exact" start="1"/>
-    <Float64 name="m_body" valueReference="1" description="Body (sprung) mass" causality="parameter" variability="fixed" initial="exact" unit="kg" start="500"/>
-    <Float64 name="I_pitch" valueReference="2" description="Body pitch inertia about its centre of mass (not read with one axle)" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" start="0"/>
-    <Float64 name="I_roll" valueReference="3" description="Body roll inertia about its centre of mass" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" start="281.25"/>
-    <Float64 name="axle_x[1]" valueReference="4" description="Axle position behind the body's centre of mass (negative ahead of it)" causality="parameter" variability="fixed" initial="exact" unit="m" start="0"/>
-    <Float64 name="axle_x[2]" valueReference="5" description="Axle position behind the body's centre of mass (negative ahead of it)" causality="parameter" variability="fixed" initial="exact" unit="m" start="0"/>
-    <Float64 name="axle_x[3]" valueReference="6" description="Axle position behind the body's centre of mass (negative ahead of it)" causality="parameter" variability="fixed" initial="exact" unit="m" start="0"/>
-    <Float64 name="axle_x[4]" valueReference="7" description="Axle position behind the body's centre of mass (negative ahead of it)" causality="parameter" variability="fixed" initial="exact" unit="m" start="0"/>
-    <Float64 name="axle_x[5]" valueReference="8" description="Axle position behind the body's centre of mass (negative ahead of it)" causality="parameter" variability="fixed" initial="exact" unit="m" start="0"/>
-    <Float64 name="track[1]" valueReference="9" description="Wheel gauge of the axle" causality="parameter" variability="fixed" initial="exact" unit="m" start="1.5"/>
-    <Float64 name="track[2]" valueReference="10" description="Wheel gauge of the axle" causality="parameter" variability="fixed" initial="exact" unit="m" start="1.8"/>
-    <Float64 name="track[3]" valueReference="11" description="Wheel gauge of the axle" causality="parameter" variability="fixed" initial="exact" unit="m" start="1.8"/>
-    <Float64 name="track[4]" valueReference="12" description="Wheel gauge of the axle" causality="parameter" variability="fixed" initial="exact" unit="m" start="1.8"/>
-    <Float64 name="track[5]" valueReference="13" description="Wheel gauge of the axle" causality="parameter" variability="fixed" initial="exact" unit="m" start="1.8"/>
-    <Float64 name="m_axle[1]" valueReference="14" description="Unsprung mass of the axle, half on each wheel; 0: none (suspension and tire in series)" causality="parameter" variability="fixed" initial="exact" unit="kg" start="75"/>
-    <Float64 name="m_axle[2]" valueReference="15" description="Unsprung mass of the axle, half on each wheel; 0: none (suspension and tire in series)" causality="parameter" variability="fixed" initial="exact" unit="kg" start="0"/>
-    <Float64 name="m_axle[3]" valueReference="16" description="Unsprung mass of the axle, half on each wheel; 0: none (suspension and tire in series)" causality="parameter" variability="fixed" initial="exact" unit="kg" start="0"/>
-    <Float64 name="m_axle[4]" valueReference="17" description="Unsprung mass of the axle, half on each wheel; 0: none (suspension and tire in series)" causality="parameter" variability="fixed" initial="exact" unit="kg" start="0"/>
-    <Float64 name="m_axle[5]" valueReference="18" description="Unsprung mass of the axle, half on each wheel; 0: none (suspension and tire in series)" causality="parameter" variability="fixed" initial="exact" unit="kg" start="0"/>
-    <Float64 name="k_susp[1]" valueReference="19" description="Suspension stiffness per wheel" causality="parameter" variability="fixed" initial="exact" unit="N/m" start="15825"/>
-    <Float64 name="k_susp[2]" valueReference="20" description="Suspension stiffness per wheel" causality="parameter" variability="fixed" initial="exact" unit="N/m" start="0"/>
-    <Float64 name="k_susp[3]" valueReference="21" description="Suspension stiffness per wheel" causality="parameter" variability="fixed" initial="exact" unit="N/m" start="0"/>
-    <Float64 name="k_susp[4]" valueReference="22" description="Suspension stiffness per wheel" causality="parameter" variability="fixed" initial="exact" unit="N/m" start="0"/>
-    <Float64 name="k_susp[5]" valueReference="23" description="Suspension stiffness per wheel" causality="parameter" variability="fixed" initial="exact" unit="N/m" start="0"/>
-    <Float64 name="c_susp[1]" valueReference="24" description="Suspension damping per wheel" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" start="1500"/>
-    <Float64 name="c_susp[2]" valueReference="25" description="Suspension damping per wheel" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" start="0"/>
-    <Float64 name="c_susp[3]" valueReference="26" description="Suspension damping per wheel" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" start="0"/>
-    <Float64 name="c_susp[4]" valueReference="27" description="Suspension damping per wheel" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" start="0"/>
-    <Float64 name="c_susp[5]" valueReference="28" description="Suspension damping per wheel" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" start="0"/>
-    <Float64 name="k_tire[1]" valueReference="29" description="Tire stiffness per wheel; with m_axle = 0, 0 means no tire (suspension on the contact point)" causality="parameter" variability="fixed" initial="exact" unit="N/m" start="163250"/>
-    <Float64 name="k_tire[2]" valueReference="30" description="Tire stiffness per wheel; with m_axle = 0, 0 means no tire (suspension on the contact point)" causality="parameter" variability="fixed" initial="exact" unit="N/m" start="0"/>
-    <Float64 name="k_tire[3]" valueReference="31" description="Tire stiffness per wheel; with m_axle = 0, 0 means no tire (suspension on the contact point)" causality="parameter" variability="fixed" initial="exact" unit="N/m" start="0"/>
-    <Float64 name="k_tire[4]" valueReference="32" description="Tire stiffness per wheel; with m_axle = 0, 0 means no tire (suspension on the contact point)" causality="parameter" variability="fixed" initial="exact" unit="N/m" start="0"/>
-    <Float64 name="k_tire[5]" valueReference="33" description="Tire stiffness per wheel; with m_axle = 0, 0 means no tire (suspension on the contact point)" causality="parameter" variability="fixed" initial="exact" unit="N/m" start="0"/>
-    <Float64 name="c_tire[1]" valueReference="34" description="Tire damping per wheel" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" start="0"/>
-    <Float64 name="c_tire[2]" valueReference="35" description="Tire damping per wheel" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" start="0"/>
-    <Float64 name="c_tire[3]" valueReference="36" description="Tire damping per wheel" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" start="0"/>
-    <Float64 name="c_tire[4]" valueReference="37" description="Tire damping per wheel" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" start="0"/>
-    <Float64 name="c_tire[5]" valueReference="38" description="Tire damping per wheel" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" start="0"/>
-    <Float64 name="speed" valueReference="39" description="Forward speed" causality="parameter" variability="fixed" initial="exact" unit="m/s" start="22.22222222222222"/>
-    <Float64 name="x0" valueReference="40" description="Position of axle 1 at t = 0" causality="parameter" variability="fixed" initial="exact" unit="m" start="0"/>
-    <Float64 name="y0" valueReference="41" description="Lateral offset of the vehicle's centre line (left +)" causality="parameter" variability="fixed" initial="exact" unit="m" start="0"/>
+    <Int32 name="axles" valueReference="0" description="Number of axles, 1..5 (two wheels each: axle k has wheels 2k-1 left, 2k right)" causality="parameter" variability="fixed" initial="exact" min="1" max="5" start="1"/>
+    <Float64 name="m_body" valueReference="1" description="Body (sprung) mass" causality="parameter" variability="fixed" initial="exact" unit="kg" min="0" max="1000000000" start="500"/>
+    <Float64 name="I_pitch" valueReference="2" description="Body pitch inertia about its centre of mass (not read with one axle)" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="0" max="1000000000000" start="0"/>
+    <Float64 name="I_roll" valueReference="3" description="Body roll inertia about its centre of mass" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="0" max="1000000000000" start="281.25"/>
+    <Float64 name="axle_x[1]" valueReference="4" description="Axle position behind the body's centre of mass (negative ahead of it)" causality="parameter" variability="fixed" initial="exact" unit="m" min="-1000000" max="1000000" start="0"/>
+    <Float64 name="axle_x[2]" valueReference="5" description="Axle position behind the body's centre of mass (negative ahead of it)" causality="parameter" variability="fixed" initial="exact" unit="m" min="-1000000" max="1000000" start="0"/>
+    <Float64 name="axle_x[3]" valueReference="6" description="Axle position behind the body's centre of mass (negative ahead of it)" causality="parameter" variability="fixed" initial="exact" unit="m" min="-1000000" max="1000000" start="0"/>
+    <Float64 name="axle_x[4]" valueReference="7" description="Axle position behind the body's centre of mass (negative ahead of it)" causality="parameter" variability="fixed" initial="exact" unit="m" min="-1000000" max="1000000" start="0"/>
+    <Float64 name="axle_x[5]" valueReference="8" description="Axle position behind the body's centre of mass (negative ahead of it)" causality="parameter" variability="fixed" initial="exact" unit="m" min="-1000000" max="1000000" start="0"/>
+    <Float64 name="track[1]" valueReference="9" description="Wheel gauge of the axle" causality="parameter" variability="fixed" initial="exact" unit="m" min="-1000000" max="1000000" start="1.5"/>
+    <Float64 name="track[2]" valueReference="10" description="Wheel gauge of the axle" causality="parameter" variability="fixed" initial="exact" unit="m" min="-1000000" max="1000000" start="1.8"/>
+    <Float64 name="track[3]" valueReference="11" description="Wheel gauge of the axle" causality="parameter" variability="fixed" initial="exact" unit="m" min="-1000000" max="1000000" start="1.8"/>
+    <Float64 name="track[4]" valueReference="12" description="Wheel gauge of the axle" causality="parameter" variability="fixed" initial="exact" unit="m" min="-1000000" max="1000000" start="1.8"/>
+    <Float64 name="track[5]" valueReference="13" description="Wheel gauge of the axle" causality="parameter" variability="fixed" initial="exact" unit="m" min="-1000000" max="1000000" start="1.8"/>
+    <Float64 name="m_axle[1]" valueReference="14" description="Unsprung mass of the axle, half on each wheel; 0: none (suspension and tire in series)" causality="parameter" variability="fixed" initial="exact" unit="kg" min="0" max="1000000000" start="75"/>
+    <Float64 name="m_axle[2]" valueReference="15" description="Unsprung mass of the axle, half on each wheel; 0: none (suspension and tire in series)" causality="parameter" variability="fixed" initial="exact" unit="kg" min="0" max="1000000000" start="0"/>
+    <Float64 name="m_axle[3]" valueReference="16" description="Unsprung mass of the axle, half on each wheel; 0: none (suspension and tire in series)" causality="parameter" variability="fixed" initial="exact" unit="kg" min="0" max="1000000000" start="0"/>
+    <Float64 name="m_axle[4]" valueReference="17" description="Unsprung mass of the axle, half on each wheel; 0: none (suspension and tire in series)" causality="parameter" variability="fixed" initial="exact" unit="kg" min="0" max="1000000000" start="0"/>
+    <Float64 name="m_axle[5]" valueReference="18" description="Unsprung mass of the axle, half on each wheel; 0: none (suspension and tire in series)" causality="parameter" variability="fixed" initial="exact" unit="kg" min="0" max="1000000000" start="0"/>
+    <Float64 name="k_susp[1]" valueReference="19" description="Suspension stiffness per wheel" causality="parameter" variability="fixed" initial="exact" unit="N/m" min="0" max="10000000000000" start="15825"/>
+    <Float64 name="k_susp[2]" valueReference="20" description="Suspension stiffness per wheel" causality="parameter" variability="fixed" initial="exact" unit="N/m" min="0" max="10000000000000" start="0"/>
+    <Float64 name="k_susp[3]" valueReference="21" description="Suspension stiffness per wheel" causality="parameter" variability="fixed" initial="exact" unit="N/m" min="0" max="10000000000000" start="0"/>
+    <Float64 name="k_susp[4]" valueReference="22" description="Suspension stiffness per wheel" causality="parameter" variability="fixed" initial="exact" unit="N/m" min="0" max="10000000000000" start="0"/>
+    <Float64 name="k_susp[5]" valueReference="23" description="Suspension stiffness per wheel" causality="parameter" variability="fixed" initial="exact" unit="N/m" min="0" max="10000000000000" start="0"/>
+    <Float64 name="c_susp[1]" valueReference="24" description="Suspension damping per wheel" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" min="0" max="1000000000000" start="1500"/>
+    <Float64 name="c_susp[2]" valueReference="25" description="Suspension damping per wheel" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" min="0" max="1000000000000" start="0"/>
+    <Float64 name="c_susp[3]" valueReference="26" description="Suspension damping per wheel" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" min="0" max="1000000000000" start="0"/>
+    <Float64 name="c_susp[4]" valueReference="27" description="Suspension damping per wheel" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" min="0" max="1000000000000" start="0"/>
+    <Float64 name="c_susp[5]" valueReference="28" description="Suspension damping per wheel" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" min="0" max="1000000000000" start="0"/>
+    <Float64 name="k_tire[1]" valueReference="29" description="Tire stiffness per wheel; with m_axle = 0, 0 means no tire (suspension on the contact point)" causality="parameter" variability="fixed" initial="exact" unit="N/m" min="0" max="10000000000000" start="163250"/>
+    <Float64 name="k_tire[2]" valueReference="30" description="Tire stiffness per wheel; with m_axle = 0, 0 means no tire (suspension on the contact point)" causality="parameter" variability="fixed" initial="exact" unit="N/m" min="0" max="10000000000000" start="0"/>
+    <Float64 name="k_tire[3]" valueReference="31" description="Tire stiffness per wheel; with m_axle = 0, 0 means no tire (suspension on the contact point)" causality="parameter" variability="fixed" initial="exact" unit="N/m" min="0" max="10000000000000" start="0"/>
+    <Float64 name="k_tire[4]" valueReference="32" description="Tire stiffness per wheel; with m_axle = 0, 0 means no tire (suspension on the contact point)" causality="parameter" variability="fixed" initial="exact" unit="N/m" min="0" max="10000000000000" start="0"/>
+    <Float64 name="k_tire[5]" valueReference="33" description="Tire stiffness per wheel; with m_axle = 0, 0 means no tire (suspension on the contact point)" causality="parameter" variability="fixed" initial="exact" unit="N/m" min="0" max="10000000000000" start="0"/>
+    <Float64 name="c_tire[1]" valueReference="34" description="Tire damping per wheel" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" min="0" max="1000000000000" start="0"/>
+    <Float64 name="c_tire[2]" valueReference="35" description="Tire damping per wheel" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" min="0" max="1000000000000" start="0"/>
+    <Float64 name="c_tire[3]" valueReference="36" description="Tire damping per wheel" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" min="0" max="1000000000000" start="0"/>
+    <Float64 name="c_tire[4]" valueReference="37" description="Tire damping per wheel" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" min="0" max="1000000000000" start="0"/>
+    <Float64 name="c_tire[5]" valueReference="38" description="Tire damping per wheel" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" min="0" max="1000000000000" start="0"/>
+    <Float64 name="speed" valueReference="39" description="Forward speed" causality="parameter" variability="fixed" initial="exact" unit="m/s" min="-10000" max="10000" start="22.22222222222222"/>
+    <Float64 name="x0" valueReference="40" description="Position of axle 1 at t = 0" causality="parameter" variability="fixed" initial="exact" unit="m" min="-1000000" max="1000000" start="0"/>
+    <Float64 name="y0" valueReference="41" description="Lateral offset of the vehicle's centre line (left +)" causality="parameter" variability="fixed" initial="exact" unit="m" min="-1000000" max="1000000" start="0"/>
     <Float64 name="z_road[1]" valueReference="42" description="Road elevation under the wheel (up)" causality="input" variability="continuous" unit="m" start="0"/>
     <Float64 name="z_road[2]" valueReference="43" description="Road elevation under the wheel (up)" causality="input" variability="continuous" unit="m" start="0"/>
     <Float64 name="z_road[3]" valueReference="44" description="Road elevation under the wheel (up)" causality="input" variability="continuous" unit="m" start="0"/>

@@ -120,6 +120,7 @@ impl CoSimModel for VehicleUnit {
         table
             .outputs("z_wheel", WHEELS, "m", "Wheel elevation from static equilibrium (up; the contact point for a rigid tire, the node for a massless axle)", |m, i| m.coordinates[3 + i])
             .output("a_body", "m/s2", "Body vertical acceleration at its centre of mass (up): the drive-by signal", |m, _| m.a_body)
+            .bounds("axles", 1.0, AXLES as f64)
     }
 
     fn initialize(&mut self, _ctx: &mut Context<'_>, _start_time: f64) -> Result<(), ModelError> {

@@ -5,6 +5,7 @@
 //! `cargo fmu`, when they are missing.
 
 mod archives;
+mod bounds;
 mod derivatives;
 mod fmi3;
 mod fmu_import;

@@ -104,8 +104,8 @@ pub unsafe fn set_debug_logging<M: CoSimModel>(
     unsafe { calls::set_debug_logging::<M, Fmi2>(c, call, on, n, categories) }.code()
 }
 
-/// `fmi2SetupExperiment`: records the start time (tolerance and stop time are not used:
-/// the units choose their own internal steps, and any stop time is accepted).
+/// `fmi2SetupExperiment`: records the start time and refuses a stop time
+/// before it (the tolerance is not used: the units choose their own internal steps).
 ///
 /// # Safety
 /// `c` as for every call.
@@ -114,13 +114,14 @@ pub unsafe fn setup_experiment<M: CoSimModel>(
     _tolerance_defined: fmi2Boolean,
     _tolerance: fmi2Real,
     start_time: fmi2Real,
-    _stop_time_defined: fmi2Boolean,
-    _stop_time: fmi2Real,
+    stop_time_defined: fmi2Boolean,
+    stop_time: fmi2Real,
 ) -> fmi2Status {
     // SAFETY: forwarded contract.
     unsafe {
         with_instance::<M>(c, "fmi2SetupExperiment", INSTANTIATED, |inst| {
-            inst.set_start_time(start_time)?;
+            let stop = (stop_time_defined != fmi2False).then_some(stop_time);
+            inst.set_experiment(start_time, stop)?;
             Ok(Status::Ok)
         })
     }

@@ -129,8 +129,8 @@ pub unsafe fn set_debug_logging<M: CoSimModel>(
     unsafe { calls::set_debug_logging::<M, Fmi3>(c, call, on, n, categories) }.code()
 }
 
-/// `fmi3EnterInitializationMode`: records the start time (tolerance and stop time are not
-/// used: the units choose their own internal steps, and any stop time is accepted).
+/// `fmi3EnterInitializationMode`: records the start time and refuses a stop time before
+/// it (the tolerance is not used: the units choose their own internal steps).
 ///
 /// # Safety
 /// `c` as for every call.
@@ -139,13 +139,14 @@ pub unsafe fn enter_initialization_mode<M: CoSimModel>(
     _tolerance_defined: fmi3Boolean,
     _tolerance: fmi3Float64,
     start_time: fmi3Float64,
-    _stop_time_defined: fmi3Boolean,
-    _stop_time: fmi3Float64,
+    stop_time_defined: fmi3Boolean,
+    stop_time: fmi3Float64,
 ) -> fmi3Status {
     // SAFETY: forwarded contract.
     unsafe {
         with_instance::<M>(c, "fmi3EnterInitializationMode", INSTANTIATED, |inst| {
-            inst.set_start_time(start_time)?;
+            let stop = (stop_time_defined != fmi3False).then_some(stop_time);
+            inst.set_experiment(start_time, stop)?;
             inst.enter_initialization();
             Ok(Status::Ok)
         })

@@ -3,8 +3,11 @@
 //! Format: a header `time,component.variable,…`, then one row per recorded communication
 //! point. Reals are written as the shortest decimal text that reads back to the same f64
 //! (ryu: `0.25`, `1.0`, `1e-7`, `NaN`, `inf`; Python's `float()` and numpy read all of them),
-//! integers as integers, booleans as 0/1, Strings as text (quoted when they hold a comma, a
-//! quote or a line break, quotes doubled, as RFC 4180 asks; an empty String is `""`). A run
+//! integers as integers, booleans as 0/1, Strings as text (quoted when they hold a comma or a
+//! quote, quotes doubled, as RFC 4180 asks; an empty String is `""`). A String's line breaks
+//! and backslashes are written as the escapes `\n`, `\r` and `\\`, so that every line of the
+//! file is one whole row: no String an FMU returns can start a line, and none can forge the
+//! `# INCOMPLETE` marker below. A run
 //! that fails keeps every row computed before the failure, followed by one last line
 //!
 //! ```text
@@ -116,22 +119,32 @@ impl<F: ResultsFile> CsvRecorder<F> {
     }
 }
 
-/// A CSV field: quoted when it holds a comma, quote or line break.
+/// A CSV field on one line: line breaks and backslashes escaped (`\n`, `\r`, `\\`), then
+/// quoted when it holds a comma or a quote. Column names go through it too, so neither a
+/// variable name nor a String value can start a line of the file.
 fn field(name: &str) -> String {
-    if name.contains([',', '"', '\n', '\r']) {
-        format!("\"{}\"", name.replace('"', "\"\""))
+    let one_line = if name.contains(['\n', '\r', '\\']) {
+        name.replace('\\', "\\\\")
+            .replace('\n', "\\n")
+            .replace('\r', "\\r")
     } else {
         name.to_owned()
+    };
+    if one_line.contains([',', '"']) {
+        format!("\"{}\"", one_line.replace('"', "\"\""))
+    } else {
+        one_line
     }
 }
 
-/// Write a String field; empty as `""` so that it is not read as a missing value.
+/// Write a String field; empty as `""` so that it is not read as a missing value. Line
+/// breaks become `\n` / `\r` (and `\` becomes `\\`, so the escape reads back unambiguously):
+/// a field never spans lines, so a line of the file never starts inside a String.
 fn write_text(out: &mut impl Write, text: &str) -> std::io::Result<()> {
     if text.is_empty() {
-        out.write_all(b"\"\"")
-    } else {
-        out.write_all(field(text).as_bytes())
+        return out.write_all(b"\"\"");
     }
+    out.write_all(field(text).as_bytes())
 }
 
 /// Write a Real as shortest round-trip text (ryu: `0.1`, `1.0`, `1e-7`, `NaN`, `inf`).
@@ -517,11 +530,16 @@ mod tests {
             ("", "\"\""),
             ("a,b", "\"a,b\""),
             ("say \"hi\"", "\"say \"\"hi\"\"\""),
-            ("two\nlines", "\"two\nlines\""),
+            ("two\nlines", "two\\nlines"),
+            ("x\n# INCOMPLETE: forged", "x\\n# INCOMPLETE: forged"),
+            ("crlf\r\n,", "\"crlf\\r\\n,\""),
+            ("back\\slash\n", "back\\\\slash\\n"),
         ] {
             let mut out = Vec::new();
             write_text(&mut out, text).unwrap();
-            assert_eq!(String::from_utf8(out).unwrap(), written);
+            let out = String::from_utf8(out).unwrap();
+            assert_eq!(out, written);
+            assert!(!out.contains(['\n', '\r']), "{out:?} spans lines");
         }
     }
 

@@ -119,7 +119,9 @@ impl CoSimModel for Dummy {
             .outputs("y", 2, "m", "gain·∫u + u", |m, i| m.y[i])
             .calculated_parameters("twice_gain", 1, "", "2·gain", |m, _| m.twice_gain)
             // Wider than the unit's own check (>= 0), so that the tests reach that check.
-            .bounds("count", -1000.0, 1000.0);
+            .bounds("count", -1000.0, 1000.0)
+            // Any finite gain, so that the tests can make an output overflow.
+            .bounds("gain", f64::MIN, f64::MAX);
         let table = OFFSET_NAMES
             .iter()
             .enumerate()

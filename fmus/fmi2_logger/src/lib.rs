@@ -250,4 +250,63 @@ mod tests {
             "messages beyond the stack buffer are whole"
         );
     }
+
+    #[test]
+    fn a_format_the_fmu_got_wrong_never_crashes_the_master() {
+        let book = LogBook::new();
+        // SAFETY: called as a buggy FMU would: a stray %s with no argument, %n with a
+        // pointer it must never write through, a junk pointer for %s. The shim reads every
+        // argument as a value and copies strings through the kernel, so none of it faults.
+        unsafe {
+            let log = book.callback();
+            let env = book.environment();
+            log(env, c"x".as_ptr(), 0, c"c".as_ptr(), c"50%s done".as_ptr());
+            let mut target = 7i32;
+            log(
+                env,
+                c"x".as_ptr(),
+                0,
+                c"c".as_ptr(),
+                c"a%nb".as_ptr(),
+                &mut target as *mut i32,
+            );
+            assert_eq!(target, 7, "%n is never honoured");
+            log(
+                env,
+                c"x".as_ptr(),
+                0,
+                c"c".as_ptr(),
+                c"<%s>".as_ptr(),
+                8usize as *const c_char,
+            );
+            log(
+                env,
+                c"x".as_ptr(),
+                0,
+                c"c".as_ptr(),
+                c"%5.1f|%-3d|%x|%%|%q".as_ptr(),
+                2.25f64,
+                4 as c_int,
+                255 as c_int,
+            );
+            log(
+                env,
+                c"x".as_ptr(),
+                0,
+                c"c".as_ptr(),
+                c"%.3s|%s".as_ptr(),
+                c"abcdef".as_ptr(),
+                std::ptr::null::<c_char>(),
+            );
+        }
+        let messages = book.messages();
+        assert!(
+            messages[0].starts_with("50") && messages[0].ends_with(" done"),
+            "{messages:?}"
+        );
+        assert_eq!(messages[1], "ab");
+        assert_eq!(messages[2], "<(invalid string argument)>");
+        assert_eq!(messages[3], "  2.2|4  |ff|%|%q");
+        assert_eq!(messages[4], "abc|(null)");
+    }
 }

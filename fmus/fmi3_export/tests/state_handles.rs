@@ -6,7 +6,6 @@
 //! before the start, and a declared bound is enforced before the unit sees a value.
 
 use std::ffi::c_void;
-use std::ptr::null_mut;
 use std::sync::LazyLock;
 
 use abi_harness::dummy::Dummy;
@@ -182,7 +181,15 @@ fn a_value_outside_the_declared_bounds_never_reaches_the_unit() {
     assert_eq!(FMU2.set_integer(c, "count", i32::MAX), fmi2Error);
     assert!(master2.last_message().contains("count = 2147483647"));
     let c = master2.instantiate();
-    assert_eq!(FMU2.set_real(c, &[FMU2.vr("gain")], &[1e300]), fmi2Error);
+    assert_eq!(
+        FMU2.set_real(c, &[FMU2.vr("offset_a")], &[1e300]),
+        fmi2Error
+    );
+    assert!(
+        master2
+            .last_message()
+            .contains("outside its declared range [-1000000, 1000000]")
+    );
     // The bounds are in both descriptions.
     assert!(model_description_xml().contains(r#"min="-1000" max="1000""#));
     assert!(fmi3_model_description_xml().contains(r#"min="-1000" max="1000""#));

@@ -16,14 +16,20 @@
 //! The exit code is the shell's for a death by that signal, 128 + its number (130, 143,
 //! 129). A unit that never returns from one step is not interrupted (a second signal
 //! does not kill either: use SIGKILL).
+//!
+//! SIGXFSZ (a write beyond the file size limit, `ulimit -f`) kills at its default
+//! disposition before the writer can react; with a handler installed the write fails with
+//! `EFBIG` instead, and the results writer's ordinary failure path runs: the file is cut
+//! back to its last whole row, the `# INCOMPLETE: writing failed …` marker goes over the
+//! reserve it already holds, and the temporary files are removed as for any failed run.
 
 use std::sync::Arc;
-use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 
 use anyhow::{Context, Result};
 use fmi2_schema::DataType;
 use orchestrator::master::{RecordError, Recorder};
-use signal_hook::consts::{SIGHUP, SIGINT, SIGTERM};
+use signal_hook::consts::{SIGHUP, SIGINT, SIGTERM, SIGXFSZ};
 
 /// The signals that stop a run.
 const STOPPING: [i32; 3] = [SIGINT, SIGTERM, SIGHUP];
@@ -41,6 +47,9 @@ impl Signals {
             signal_hook::flag::register_usize(signal, Arc::clone(&caught), signal as usize)
                 .with_context(|| format!("installing a handler for {}", name(signal)))?;
         }
+        // Only noted: the failed write reports it (see the module text).
+        signal_hook::flag::register(SIGXFSZ, Arc::new(AtomicBool::new(false)))
+            .context("installing a handler for SIGXFSZ")?;
         Ok(Self { caught })
     }
 

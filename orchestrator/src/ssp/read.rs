@@ -232,10 +232,11 @@ fn resolve(
                 component.name,
                 ssd_path.display()
             );
-            for (name, text) in
+            for (name, declared, text) in
                 binding_values(binding, (root, ssd_path), &context, &options.limits)?
             {
                 let variable = strip(&name, binding.prefix.as_deref());
+                check_binding_type(&system, index, variable, declared, &context)?;
                 let value = system.parse_value(index, variable, &text, &context)?;
                 system.set_value(index, variable, value, &context)?;
             }
@@ -248,10 +249,13 @@ fn resolve(
         .flat_map(|b| &b.bindings)
     {
         let context = format!("system parameter binding in {}", ssd_path.display());
-        for (name, text) in binding_values(binding, (root, ssd_path), &context, &options.limits)? {
+        for (name, declared, text) in
+            binding_values(binding, (root, ssd_path), &context, &options.limits)?
+        {
             let path = strip(&name, binding.prefix.as_deref());
             let (index, variable) = system.split_path(path, &context)?;
             let variable = variable.to_owned();
+            check_binding_type(&system, index, &variable, declared, &context)?;
             let value = system.parse_value(index, &variable, &text, &context)?;
             system.set_value(index, &variable, value, &context)?;
         }
@@ -345,13 +349,47 @@ fn endpoint(
     }
 }
 
-/// The (name, value text) pairs of a binding, inline or from its `.ssv` source.
+/// A binding's value type (`ssv:Real` …) must be the variable's: an `ssv:Real` on a String
+/// parameter, or an `ssv:String` on a Real one, is refused naming both, rather than the text
+/// being read as whatever the variable happens to be. `ssv:Integer` and `ssv:Enumeration`
+/// both bind an enumeration (tools differ in which they write).
+fn check_binding_type(
+    system: &System,
+    index: usize,
+    variable: &str,
+    declared: &'static str,
+    context: &str,
+) -> Result<(), SspError> {
+    let component = &system.components[index];
+    let Some(var) = component.variable(variable) else {
+        // An unknown name is reported by the value's own lookup, naming it.
+        return Ok(());
+    };
+    let actual = variable_type_name(var);
+    let compatible = declared == actual
+        || matches!(
+            (declared, actual),
+            ("Integer", "Enumeration") | ("Enumeration", "Integer")
+        );
+    if compatible {
+        Ok(())
+    } else {
+        Err(SspError::BadValue {
+            context: context.to_owned(),
+            variable: format!("{}.{variable}", component.name),
+            reason: format!("an ssv:{declared} value binds a variable of type {actual}"),
+        })
+    }
+}
+
+/// The (name, ssv value type, value text) triples of a binding, inline or from its `.ssv`
+/// source.
 fn binding_values(
     binding: &schema::ParameterBinding,
     (root, ssd_path): (&Path, &Path),
     context: &str,
     limits: &Limits,
-) -> Result<Vec<(String, String)>, SspError> {
+) -> Result<Vec<(String, &'static str, String)>, SspError> {
     if binding.mapping.is_some() {
         return Err(unsupported(ssd_path, "a ParameterMapping".into()));
     }
@@ -365,16 +403,16 @@ fn binding_values(
     let mut pairs = Vec::new();
     for parameter in sets.iter().flat_map(|s| &s.parameters.parameters) {
         let text = [
-            &parameter.real,
-            &parameter.integer,
-            &parameter.boolean,
-            &parameter.string,
-            &parameter.enumeration,
+            ("Real", &parameter.real),
+            ("Integer", &parameter.integer),
+            ("Boolean", &parameter.boolean),
+            ("String", &parameter.string),
+            ("Enumeration", &parameter.enumeration),
         ]
         .into_iter()
-        .find_map(|v| v.as_ref().map(|v| v.value.clone()));
+        .find_map(|(kind, v)| v.as_ref().map(|v| (kind, v.value.clone())));
         match text {
-            Some(text) => pairs.push((parameter.name.clone(), text)),
+            Some((kind, text)) => pairs.push((parameter.name.clone(), kind, text)),
             None => {
                 return Err(SspError::BadValue {
                     context: context.to_owned(),

@@ -89,3 +89,35 @@ fn mutated_ssds_never_panic_the_reader() {
     }
     assert!(accepted > 10, "only {accepted} mutated SSDs were read");
 }
+
+#[test]
+fn mutated_fmi3_descriptions_never_panic_the_reader_or_the_view() {
+    let originals: Vec<String> = ["truck_hs20", "bridge_beam"]
+        .iter()
+        .map(|id| {
+            let fmu = crate::support::target_dir()
+                .join("fmu/fmi3")
+                .join(format!("{id}.fmu"));
+            description_of(&fmu)
+        })
+        .collect();
+    let mut mutator = Mutator::new(33);
+    let mut accepted = 0;
+    for case in 0..cases(2000) {
+        let input = mutator.mutate(originals[case % originals.len()].as_bytes());
+        no_panic("FMI 3.0 modelDescription", case, &input, || {
+            let text = String::from_utf8_lossy(&input);
+            if let Ok(md) = fmi3_schema::ModelDescription::from_xml(&text) {
+                accepted += 1;
+                let view = orchestrator::fmu::fmi3::view::fmi2_view(&md);
+                let _ = orchestrator::fmu::problems(&view);
+                let xml = md.to_xml().expect("an accepted description writes");
+                fmi3_schema::ModelDescription::from_xml(&xml).expect("and reads back");
+            }
+        });
+    }
+    assert!(
+        accepted > 50,
+        "only {accepted} mutated FMI 3.0 descriptions parsed"
+    );
+}

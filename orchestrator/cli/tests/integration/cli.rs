@@ -665,3 +665,46 @@ fn a_unit_that_asks_to_stop_ends_the_run_with_exit_zero_and_names_itself() {
     assert!(lines[4].ends_with(r#","a ""b""|""#), "{csv}");
     assert!(!csv.contains("INCOMPLETE"));
 }
+
+#[test]
+fn the_file_size_limit_gives_whole_rows_and_the_marker_not_a_kill() {
+    let dir = tempfile::tempdir().unwrap();
+    let system = write_system(dir.path());
+    let out = dir.path().join("out.csv");
+    // `ulimit -f 256`: 128 KiB, reached after a few thousand rows; SIGXFSZ at its default
+    // disposition would kill cosim with no marker and leave its `.partial` file behind.
+    let output = Command::new("bash")
+        .arg("-c")
+        .arg("ulimit -f 256 && exec \"$@\"")
+        .arg("cosim")
+        .arg(env!("CARGO_BIN_EXE_cosim"))
+        .args([
+            "run",
+            system.to_str().unwrap(),
+            "--stop",
+            "1000",
+            "--step",
+            "0.001",
+        ])
+        .arg("--out")
+        .arg(&out)
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert_eq!(output.status.code(), Some(1), "{stderr}");
+    let csv = std::fs::read_to_string(&out).unwrap();
+    let last = csv.lines().last().unwrap();
+    assert!(last.starts_with("# INCOMPLETE: "), "{last}");
+    for line in csv.lines().skip(1).filter(|l| !l.starts_with('#')) {
+        assert_eq!(
+            line.split(',').count(),
+            csv.lines().next().unwrap().split(',').count()
+        );
+    }
+    let left: Vec<_> = std::fs::read_dir(dir.path())
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .filter(|n| n.ends_with(".partial"))
+        .collect();
+    assert!(left.is_empty(), "temporary files left: {left:?}");
+}

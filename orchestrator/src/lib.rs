@@ -37,6 +37,7 @@
 
 #![deny(unsafe_code)]
 
+pub mod confine;
 #[allow(unsafe_code)]
 pub mod fmu;
 pub mod master;

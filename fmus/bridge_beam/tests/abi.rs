@@ -34,22 +34,35 @@ fn frequencies_are_calculated() {
 
 #[test]
 fn bad_parameters_are_refused_naming_them() {
-    for (name, value) in [("EI", -1.0), ("x_mon", 30.0)] {
-        let master = FMU.master();
-        let c = master.instantiate();
-        FMU.set_by_name(c, &[name], &[value]);
-        FMU.enter_initialization(c);
-        assert_eq!(FMU.exit_initialization(c), fmi2Error, "{name}");
-        let m = master.messages().join("\n");
-        assert!(m.contains(&format!("{name} = {value}")), "{m}");
-        FMU.free(c);
-    }
+    // Outside the declared bounds: refused by the set call itself (EI's unit envelope
+    // starts at 0; modes lies in [1, 1000]).
     let master = FMU.master();
     let c = master.instantiate();
-    FMU.set_integer(c, "modes", 0);
+    assert_eq!(FMU.set_real(c, &[FMU.vr("EI")], &[-1.0]), fmi2Error);
+    assert!(
+        master.last_message().contains("EI = -1"),
+        "{}",
+        master.last_message()
+    );
+    FMU.free(c);
+    for modes in [0, 2_147_483_647] {
+        let master = FMU.master();
+        let c = master.instantiate();
+        assert_eq!(FMU.set_integer(c, "modes", modes), fmi2Error);
+        let m = master.last_message();
+        assert!(
+            m.contains(&format!("modes = {modes}")) && m.contains("[1, 1000]"),
+            "{m}"
+        );
+        FMU.free(c);
+    }
+    // Inside the bounds but wrong for this beam: refused at initialization by the model.
+    let master = FMU.master();
+    let c = master.instantiate();
+    FMU.set_by_name(c, &["x_mon"], &[30.0]);
     FMU.enter_initialization(c);
     assert_eq!(FMU.exit_initialization(c), fmi2Error);
-    assert!(master.messages().join("\n").contains("modes = 0"));
+    assert!(master.messages().join("\n").contains("x_mon = 30"));
     FMU.free(c);
 }
 

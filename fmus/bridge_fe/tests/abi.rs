@@ -90,7 +90,8 @@ fn modes_m_and_modes_n_are_ignored() {
     let reference = initialized(&master, &FMU, &[]);
     let expected = FMU.real_by_name(reference, &F_NAMES);
     FMU.free(reference);
-    let c = initialized(&master, &FMU, &[("modes_m", 0), ("modes_n", 40)]);
+    // 500 × 500 modes: beyond the plate's budget of modes, within each count's bounds.
+    let c = initialized(&master, &FMU, &[("modes_m", 500), ("modes_n", 500)]);
     assert_eq!(FMU.real_by_name(c, &F_NAMES), expected);
     FMU.free(c);
 }
@@ -156,39 +157,37 @@ fn fmu_state_rollback_and_serialization_continue_bit_identically() {
     assert!(size < 4096, "{size} bytes");
 }
 
-/// Mesh and mode counts of 2^31 would abort the host in the allocation: refused first.
+/// Mesh and mode counts of 2^31 would abort the host in the allocation: refused first, by
+/// the declared bounds at the set call, and a mesh whose counts are each in range but whose
+/// product is not by the declared budget before the deck is built.
 #[test]
 fn huge_mesh_and_mode_counts_are_refused_before_anything_is_allocated() {
     let master = FMU.master();
-    let cases: [(&[(&str, i32)], &str); 4] = [
-        (
-            &[("nx", i32::MAX)],
-            "nx = 2147483647 must be <= MAX_ELEMENTS_PER_DIRECTION = 400",
-        ),
-        (
-            &[("ny", 1_000_000)],
-            "ny = 1000000 must be <= MAX_ELEMENTS_PER_DIRECTION = 400",
-        ),
-        (
-            &[("nx", 400), ("ny", 400)],
-            "nx * ny = 160000 must be <= MAX_ELEMENTS = 20000",
-        ),
-        (
-            &[("modes", i32::MAX)],
-            "modes = 2147483647 must be <= MAX_FE_MODES = 500",
-        ),
-    ];
-    for (values, needle) in cases {
+    for (name, value, range) in [
+        ("nx", i32::MAX, "[1, 400]"),
+        ("ny", 1_000_000, "[1, 400]"),
+        ("modes", i32::MAX, "[1, 500]"),
+    ] {
         let c = master.instantiate();
-        for &(name, value) in values {
-            assert_eq!(FMU.set_integer(c, name, value), fmi2OK);
-        }
-        assert_eq!(FMU.try_initialize(c), fmi2Error, "{values:?}");
-        let messages = master.messages();
+        assert_eq!(FMU.set_integer(c, name, value), fmi2Error, "{name}");
+        let message = master.last_message();
         assert!(
-            messages.iter().any(|m| m.contains(needle)),
-            "{needle:?} not in {messages:?}"
+            message.contains(&format!("{name} = {value}")) && message.contains(range),
+            "{message}"
         );
         FMU.free(c);
     }
+    let c = master.instantiate();
+    for (name, value) in [("nx", 400), ("ny", 400)] {
+        assert_eq!(FMU.set_integer(c, name, value), fmi2OK);
+    }
+    assert_eq!(FMU.try_initialize(c), fmi2Error);
+    let messages = master.messages();
+    assert!(
+        messages
+            .iter()
+            .any(|m| m.contains("nx × ny = 160000 mesh elements") && m.contains("budget of 20000")),
+        "{messages:?}"
+    );
+    FMU.free(c);
 }

@@ -119,36 +119,31 @@ fn fmu_state_rollback_and_serialization_continue_bit_identically() {
 /// `modes_m = 2^31 − 1` made a 1.5 TB allocation abort the host: now refused first.
 #[test]
 fn huge_mode_counts_are_refused_before_anything_is_allocated() {
+    // Each count beyond its declared bounds: refused by the set call itself.
     let master = FMU.master();
-    let cases: [(&[(&str, i32)], &str); 4] = [
-        (
-            &[("modes_m", i32::MAX)],
-            "modes_m = 2147483647 must be <= MAX_MODES_PER_DIRECTION = 500",
-        ),
-        (
-            &[("modes_n", 501)],
-            "modes_n = 501 must be <= MAX_MODES_PER_DIRECTION = 500",
-        ),
-        (
-            &[("modes_m", 6000)],
-            "modes_m = 6000 must be <= MAX_MODES_PER_DIRECTION",
-        ),
-        (
-            &[("modes_m", 200), ("modes_n", 100)],
-            "modes_m * modes_n = 20000 must be <= MAX_MODES = 10000",
-        ),
-    ];
-    for (values, needle) in cases {
+    for (name, value) in [("modes_m", i32::MAX), ("modes_n", 501), ("modes_m", 6000)] {
         let c = master.instantiate();
-        for &(name, value) in values {
-            assert_eq!(FMU.set_integer(c, name, value), fmi2OK);
-        }
-        assert_eq!(FMU.try_initialize(c), fmi2Error, "{values:?}");
-        let messages = master.messages();
+        assert_eq!(FMU.set_integer(c, name, value), fmi2Error, "{name}");
+        let message = master.last_message();
         assert!(
-            messages.iter().any(|m| m.contains(needle)),
-            "{needle:?} not in {messages:?}"
+            message.contains(&format!("{name} = {value}")) && message.contains("[1, 500]"),
+            "{message}"
         );
         FMU.free(c);
     }
+    // Both in range, their product beyond the declared budget: refused before the plate
+    // is built.
+    let c = master.instantiate();
+    for (name, value) in [("modes_m", 200), ("modes_n", 100)] {
+        assert_eq!(FMU.set_integer(c, name, value), fmi2OK);
+    }
+    assert_eq!(FMU.try_initialize(c), fmi2Error);
+    let messages = master.messages();
+    assert!(
+        messages
+            .iter()
+            .any(|m| m.contains("modes_m × modes_n = 20000 modes") && m.contains("budget of 10000")),
+        "{messages:?}"
+    );
+    FMU.free(c);
 }

@@ -213,10 +213,29 @@ pub fn negative_twist_is_refused_naming_d1_h_and_dxy_unless_allowed(fmu: &Fmu) {
 pub fn refused(fmu: &Fmu, reals: &[(&str, f64)], integers: &[(&str, i32)], needle: &str) {
     let master = fmu.master();
     let c = master.instantiate();
+    // A value outside its declared bounds is refused by the set call itself, naming it.
+    let bounded = |name: &str, value: String| {
+        let message = master.last_message();
+        assert!(
+            message.contains(&format!("{name} = {value}"))
+                && message.contains("outside its declared range"),
+            "{message}"
+        );
+    };
     for &(name, value) in reals {
-        fmu.set_by_name(c, &[name], &[value]);
+        if fmu.set_real(c, &[fmu.vr(name)], &[value]) == fmi2Error {
+            bounded(name, format!("{value:?}"));
+            fmu.free(c);
+            return;
+        }
     }
-    set_integers(fmu, c, integers);
+    for &(name, value) in integers {
+        if fmu.set_integer(c, name, value) == fmi2Error {
+            bounded(name, value.to_string());
+            fmu.free(c);
+            return;
+        }
+    }
     assert_eq!(fmu.try_initialize(c), fmi2Error, "{reals:?} {integers:?}");
     let message = master.last_message();
     assert!(

@@ -236,7 +236,7 @@ impl<K: DeckKind> CoSimModel for DeckUnit<K> {
                 |m, _| m.deck[ALLOW_NEGATIVE_TWIST] != 0.0,
                 |m, _, v| m.deck[ALLOW_NEGATIVE_TWIST] = f64::from(u8::from(v)));
         assert_eq!(ALLOW_NEGATIVE_TWIST + 1, DECK_PARAMS, "every deck parameter has its row");
-        load_rows(K::extra_rows(table), &LoadTexts {
+        let table = load_rows(K::extra_rows(table), &LoadTexts {
             force: "Load (down), held over the communication step (linear with an input derivative); 0 when unconnected",
             x: "Load position along the span (off the deck outside [0, a])",
             y: "Load position across the deck from the centre line (off the deck beyond +-b/2)",
@@ -245,10 +245,15 @@ impl<K: DeckKind> CoSimModel for DeckUnit<K> {
             f: "Natural frequencies of the modes kept, ascending; 0 beyond the modes kept",
         })
         .calculated_parameters("Dxy", 0, "N.m", "Twisting rigidity Dxy = (H - D1)/2 of the plate rigidities", |m, _| m.dxy)
-        // The plate's own limits on its mode counts, declared so the exporter enforces them.
+        // The plate's own limits on its mode counts, declared so the exporter enforces them
+        // (their product only where they are used).
         .bounds(PARAMS[MODES_M].name, 1.0, bridge_plate_model::MAX_MODES_PER_DIRECTION as f64)
-        .bounds(PARAMS[MODES_N].name, 1.0, bridge_plate_model::MAX_MODES_PER_DIRECTION as f64)
-        .budget(&[PARAMS[MODES_M].name, PARAMS[MODES_N].name], bridge_plate_model::MAX_MODES as f64, "modes")
+        .bounds(PARAMS[MODES_N].name, 1.0, bridge_plate_model::MAX_MODES_PER_DIRECTION as f64);
+        if K::USES_MODE_COUNTS {
+            table.budget(&[PARAMS[MODES_M].name, PARAMS[MODES_N].name], bridge_plate_model::MAX_MODES as f64, "modes")
+        } else {
+            table
+        }
     }
 
     fn initialize(&mut self, _ctx: &mut Context<'_>, start_time: f64) -> Result<(), ModelError> {

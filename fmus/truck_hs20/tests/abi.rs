@@ -146,12 +146,19 @@ fn generated_description_is_legal_and_complete() {
 
 #[test]
 fn bad_parameters_are_refused_at_exit_initialization_naming_them() {
-    for (name, value) in [
-        ("m_t1", -1.0),
-        ("speed", -1.0),
-        ("K_ty[3]", 0.0),
-        ("C_sy[2]", -5.0),
-    ] {
+    // Negative masses and damping lie outside their units' envelopes: the set call refuses.
+    for (name, value) in [("m_t1", -1.0), ("C_sy[2]", -5.0)] {
+        let master = FMU.master();
+        let c = master.instantiate();
+        assert_eq!(FMU.set_real(c, &[vr(name)], &[value]), fmi2Error, "{name}");
+        let message = master.last_message();
+        assert!(
+            message.contains(&format!("{name} = {value:?}")) && message.contains("declared range"),
+            "{message}"
+        );
+        FMU.free(c);
+    }
+    for (name, value) in [("m_t1", 0.0), ("speed", -1.0), ("K_ty[3]", 0.0)] {
         let master = FMU.master();
         let c = master.instantiate();
         FMU.set(c, &[vr(name)], &[value]);
@@ -173,16 +180,19 @@ fn bad_parameters_are_refused_at_exit_initialization_naming_them() {
 
 #[test]
 fn model_options_are_refused_out_of_range_and_change_the_run_in_range() {
-    for (name, bad) in [("coupling", 0), ("coupling", 4), ("friction_law", 3)] {
+    // Out of range: refused by the declared bounds at the set call, naming the range.
+    for (name, bad, range) in [
+        ("coupling", 0, "[1, 3]"),
+        ("coupling", 4, "[1, 3]"),
+        ("friction_law", 3, "[1, 2]"),
+    ] {
         let master = FMU.master();
         let c = master.instantiate();
-        assert_eq!(FMU.set_integer(c, name, bad), fmi2OK);
-        assert_eq!(FMU.try_initialize(c), fmi2Error, "{name} = {bad}");
-        let needle = format!("parameter {name} = {bad} must be one of");
+        assert_eq!(FMU.set_integer(c, name, bad), fmi2Error);
+        let message = master.last_message();
         assert!(
-            master.messages().iter().any(|m| m.contains(&needle)),
-            "{name}: {:?}",
-            master.messages()
+            message.contains(&format!("{name} = {bad}")) && message.contains(range),
+            "{message}"
         );
         FMU.free(c);
     }

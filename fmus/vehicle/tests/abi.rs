@@ -59,13 +59,28 @@ fn generated_description_is_legal() {
 
 #[test]
 fn bad_parameters_are_refused_naming_them() {
+    // A negative stiffness lies outside the N/m envelope: the set call refuses it.
     let master = FMU.master();
     let c = master.instantiate();
-    FMU.set_by_name(c, &["k_susp[1]"], &[-5.0]);
+    assert_eq!(FMU.set_real(c, &[FMU.vr("k_susp[1]")], &[-5.0]), fmi2Error);
+    let message = master.messages().join("\n");
+    assert!(
+        message.contains("k_susp[1] = -5") && message.contains("declared range"),
+        "{message}"
+    );
+    FMU.free(c);
+    // Axles beyond five, too; a body without mass at initialization, by the model.
+    let c = master.instantiate();
+    assert_eq!(FMU.set_integer(c, "axles", 6), fmi2Error);
+    let c = master.instantiate();
+    FMU.set_by_name(c, &["m_body"], &[0.0]);
     FMU.enter_initialization(c);
     assert_eq!(FMU.exit_initialization(c), fmi2Error);
-    let message = master.messages().join("\n");
-    assert!(message.contains("k_susp[1] = -5"), "{message}");
+    assert!(
+        master.last_message().contains("m_body"),
+        "{}",
+        master.last_message()
+    );
     FMU.free(c);
 }
 

@@ -155,6 +155,11 @@ pub(crate) fn main(args: Args) -> Result<ExitCode> {
     let steps = master::step_count(start, stop, step)?;
     // Everything is validated; only now is a results file opened, beside --out.
     let mut inputs: Vec<&std::path::Path> = vec![&args.system];
+    // A folder system's own description is an input too, never a results file.
+    let folder_ssd = args.system.join("SystemStructure.ssd");
+    if args.system.is_dir() {
+        inputs.push(&folder_ssd);
+    }
     inputs.extend(system.components.iter().map(|c| c.fmu.as_path()));
     let output = Output::prepare(&args.out, &inputs)?;
     let signals = Signals::install()?;

@@ -5,6 +5,8 @@
 //! and type and copies between preallocated arrays: no lookups by name, no hashing,
 //! no allocation.
 
+use std::collections::HashMap;
+
 use fmi2_schema::DataType;
 
 use crate::fmu::FmuError;
@@ -18,14 +20,17 @@ use super::{MasterError, StepError};
 pub(crate) struct Batch<T> {
     pub(crate) vrs: Vec<u32>,
     pub(crate) values: Vec<T>,
+    /// Value reference → slot: wiring stays linear in the number of connectors.
+    slots: HashMap<u32, usize>,
 }
 
 impl<T: Clone + Default> Batch<T> {
     /// The slot of `vr`, added if new.
     fn slot(&mut self, vr: u32) -> usize {
-        if let Some(i) = self.vrs.iter().position(|&v| v == vr) {
+        if let Some(&i) = self.slots.get(&vr) {
             return i;
         }
+        self.slots.insert(vr, self.vrs.len());
         self.vrs.push(vr);
         self.values.push(T::default());
         self.vrs.len() - 1

@@ -197,7 +197,7 @@ fn resolve(
             let c = &system.components[index];
             let resolved = new_connector(c, &connector.name, Some(&connector.kind), &context)?;
             check_connector_type(c, connector)?;
-            system.components[index].connectors.push(resolved);
+            system.components[index].push_connector(resolved);
         }
     }
     for connection in ssd.system.connections.iter().flat_map(|c| &c.connections) {

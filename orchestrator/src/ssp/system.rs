@@ -4,6 +4,7 @@
 //! This is what the master runs and what the writer writes. Everything that can be checked
 //! without loading a binary is checked here, so a wrong system fails before any FMU code runs.
 
+use std::collections::{HashMap, HashSet};
 use std::path::{Path, PathBuf};
 
 use fmi2_schema::{Causality, DataType, Initial, ModelDescription, ScalarVariable, Variability};
@@ -131,17 +132,44 @@ pub struct Component {
     pub connectors: Vec<Connector>,
     /// Parameter and start values, applied in order before initialization.
     pub parameters: Vec<(String, Value)>,
+    /// Name → index of the description's variables and of the connectors, so that set-up
+    /// is linear in their number (a linear search per connector made 5·10⁴ outputs take
+    /// half a minute). A hit is checked against the vectors, which stay the truth.
+    pub(crate) variable_index: HashMap<String, usize>,
+    pub(crate) connector_index: HashMap<String, usize>,
 }
 
 impl Component {
     /// The variable called `name`.
     pub fn variable(&self, name: &str) -> Option<&ScalarVariable> {
-        self.description.variable(name)
+        let variables = self.description.variables();
+        match self
+            .variable_index
+            .get(name)
+            .and_then(|&i| variables.get(i))
+        {
+            Some(v) if v.name == name => Some(v),
+            // The description was changed after the index was made: search it.
+            _ => self.description.variable(name),
+        }
     }
 
     /// The index of the connector called `name`.
     pub fn connector(&self, name: &str) -> Option<usize> {
-        self.connectors.iter().position(|c| c.name == name)
+        match self.connector_index.get(name) {
+            Some(&i) if self.connectors.get(i).is_some_and(|c| c.name == name) => Some(i),
+            // In step with the connectors (they are only pushed): not there.
+            None if self.connector_index.len() == self.connectors.len() => None,
+            _ => self.connectors.iter().position(|c| c.name == name),
+        }
+    }
+
+    /// Append a connector, keeping the index.
+    pub(crate) fn push_connector(&mut self, connector: Connector) {
+        self.connector_index
+            .entry(connector.name.clone())
+            .or_insert(self.connectors.len());
+        self.connectors.push(connector);
     }
 }
 
@@ -187,6 +215,9 @@ pub struct System {
     pub experiment: DefaultExperiment,
     // An extracted `.ssp` lives as long as the system that points into it.
     pub(crate) _extracted: Option<tempfile::TempDir>,
+    /// The inputs `connections` feed (kept by `add_connection`), so that the check that an
+    /// input is fed once is not a search of every connection.
+    pub(crate) fed_inputs: HashSet<Endpoint>,
 }
 
 impl System {
@@ -198,6 +229,17 @@ impl System {
             connections: Vec::new(),
             experiment: DefaultExperiment::default(),
             _extracted: None,
+            fed_inputs: HashSet::new(),
+        }
+    }
+
+    /// Does a connection feed `input` already? The set answers when it is in step with
+    /// `connections` (which are public and could be changed directly), else a search does.
+    fn fed(&self, input: Endpoint) -> bool {
+        if self.fed_inputs.len() == self.connections.len() {
+            self.fed_inputs.contains(&input)
+        } else {
+            self.connections.iter().any(|c| c.end == input)
         }
     }
 
@@ -242,12 +284,19 @@ impl System {
                 component: name.to_owned(),
             });
         }
+        let mut variable_index = HashMap::with_capacity(description.variables().len());
+        for (i, v) in description.variables().iter().enumerate() {
+            // The first of two equal names, as the description's own search finds it.
+            variable_index.entry(v.name.clone()).or_insert(i);
+        }
         self.components.push(Component {
             name: name.to_owned(),
             fmu: fmu.to_owned(),
             description,
             connectors: Vec::new(),
             parameters: Vec::new(),
+            variable_index,
+            connector_index: HashMap::new(),
         });
         Ok(self.components.len() - 1)
     }
@@ -302,7 +351,7 @@ impl System {
         }
         let connector = new_connector(c, variable, None, context)?;
         let c = &mut self.components[component];
-        c.connectors.push(connector);
+        c.push_connector(connector);
         Ok(c.connectors.len() - 1)
     }
 
@@ -356,13 +405,16 @@ impl System {
                 end_type: end.data_type,
             });
         }
-        if let Some(first) = self.connections.iter().find(|c| c.end == connection.end) {
+        if self.fed(connection.end)
+            && let Some(first) = self.connections.iter().find(|c| c.end == connection.end)
+        {
             return Err(SspError::InputFedTwice {
                 input: end_name,
                 first: self.endpoint_name(first.start),
                 second: start_name,
             });
         }
+        self.fed_inputs.insert(connection.end);
         self.connections.push(connection);
         Ok(())
     }

@@ -160,8 +160,21 @@ fn io(path: &Path) -> impl FnOnce(std::io::Error) -> RecordError + '_ {
     }
 }
 
+/// Largest manifest or record read: far beyond any study's (a record with a full history
+/// is a few MB), far below what could exhaust memory.
+pub const MAX_JSON_BYTES: u64 = 256 << 20;
+
 fn read_json<T: serde::de::DeserializeOwned>(path: &Path) -> Result<T, RecordError> {
-    let text = std::fs::read_to_string(path).map_err(io(path))?;
+    let cap = orchestrator::fmu::ByteSize(MAX_JSON_BYTES);
+    let text = orchestrator::confine::read_text_capped(
+        path,
+        cap,
+        "(no option: a manifest or record is never this large)",
+    )
+    .map_err(|e| RecordError::Invalid {
+        path: path.to_owned(),
+        reason: e.to_string(),
+    })?;
     serde_json::from_str(&text).map_err(|e| RecordError::Invalid {
         path: path.to_owned(),
         reason: e.to_string(),
@@ -197,6 +210,10 @@ pub(crate) fn readable_by_all(file: &std::fs::File) -> std::io::Result<()> {
 pub fn read_manifest(dir: &Path) -> Result<Manifest, RecordError> {
     let path = dir.join(MANIFEST);
     let manifest: Manifest = read_json(&path)?;
+    check_names(&manifest, dir).map_err(|reason| RecordError::Invalid {
+        path: path.clone(),
+        reason,
+    })?;
     if manifest.format != MANIFEST_FORMAT {
         return Err(RecordError::Invalid {
             path,
@@ -207,6 +224,36 @@ pub fn read_manifest(dir: &Path) -> Result<Manifest, RecordError> {
         });
     }
     Ok(manifest)
+}
+
+/// The names a manifest gives files below its plan folder: a case `id` is one plain file
+/// name (records and histories are named by it), an `ssd` a plain relative path (no
+/// absolute path, no `..`), a dependency names a case of the manifest. So `--run-case` and
+/// `--collect` never read or write outside the plan folder whatever the manifest says.
+fn check_names(manifest: &Manifest, dir: &Path) -> Result<(), String> {
+    use orchestrator::confine::plain_relative;
+    let cases: Vec<&CaseEntry> = manifest.parts.iter().flat_map(|p| &p.cases).collect();
+    let ids: std::collections::HashSet<&str> = cases.iter().map(|c| c.id.as_str()).collect();
+    for case in &cases {
+        plain_relative("case id", &case.id, dir).map_err(|e| e.to_string())?;
+        if case.id.contains('/') {
+            return Err(format!(
+                "case id {:?} holds a '/': it names files, so it must be one plain name",
+                case.id
+            ));
+        }
+        plain_relative(&format!("ssd of case {}", case.id), &case.ssd, dir)
+            .map_err(|e| e.to_string())?;
+        if let Some(dependency) = &case.depends_on
+            && !ids.contains(dependency.case.as_str())
+        {
+            return Err(format!(
+                "case {} depends on {:?}, which the manifest does not list",
+                case.id, dependency.case
+            ));
+        }
+    }
+    Ok(())
 }
 
 /// Write `DIR/manifest.json` (through a temporary file, renamed).
@@ -249,7 +296,18 @@ pub fn read_record(dir: &Path, id: &str) -> Result<Option<CaseRecord>, RecordErr
 pub fn write_record(dir: &Path, record: &CaseRecord) -> Result<bool, RecordError> {
     let path = record_path(dir, &record.id);
     let folder = dir.join(RECORDS_DIR);
-    std::fs::create_dir_all(&folder).map_err(io(&folder))?;
+    let invalid = |reason: String| RecordError::Invalid {
+        path: path.clone(),
+        reason,
+    };
+    // The id names the file, and `records/` is never reached through a link.
+    orchestrator::confine::plain_relative("case id", &record.id, dir)
+        .map_err(|e| invalid(e.to_string()))?;
+    if record.id.contains('/') {
+        return Err(invalid(format!("case id {:?} holds a '/'", record.id)));
+    }
+    orchestrator::confine::create_dir_below(dir, Path::new(RECORDS_DIR))
+        .map_err(|e| invalid(e.to_string()))?;
     // Compact: a study has many records.
     let text = json(record, &path, false)?;
     let mut file = tempfile::NamedTempFile::new_in(&folder).map_err(io(&path))?;
@@ -406,5 +464,76 @@ mod tests {
         std::fs::copy(record_path(dir.path(), "c"), record_path(dir.path(), "d")).unwrap();
         let err = read_record(dir.path(), "d").unwrap_err().to_string();
         assert!(err.contains("of case d"), "{err}");
+    }
+
+    fn manifest_with(id: &str, ssd: &str) -> Manifest {
+        let plan = truck_case(&StudyConfig::default(), Coupling::OneWay, 40.0, 1);
+        Manifest {
+            format: MANIFEST_FORMAT.into(),
+            version: "test".into(),
+            command_line: String::new(),
+            arguments: Vec::new(),
+            parts: vec![ManifestPart {
+                bridge: "plate".into(),
+                deck_span: 30.0,
+                cases: vec![CaseEntry {
+                    id: id.into(),
+                    kind: "truck".into(),
+                    coupling: None,
+                    speed_mph: 40.0,
+                    seed: None,
+                    stop_time: 1.0,
+                    step: 1e-3,
+                    ssd: ssd.into(),
+                    record: plan.record.clone(),
+                    history: false,
+                    depends_on: None,
+                }],
+            }],
+        }
+    }
+
+    #[test]
+    fn a_manifest_naming_files_outside_its_folder_is_refused() {
+        let dir = tempfile::tempdir().unwrap();
+        write_manifest(dir.path(), &manifest_with("c", "ssp/c.ssd")).unwrap();
+        read_manifest(dir.path()).unwrap();
+        for (id, ssd, says) in [
+            ("/tmp/evil", "ssp/c.ssd", "absolute"),
+            ("../evil", "ssp/c.ssd", ".."),
+            ("a/b", "ssp/c.ssd", "'/'"),
+            ("c", "../outside.ssd", ".."),
+            ("c", "/etc/outside.ssd", "absolute"),
+        ] {
+            write_manifest(dir.path(), &manifest_with(id, ssd)).unwrap();
+            let error = read_manifest(dir.path()).unwrap_err().to_string();
+            assert!(error.contains(says), "{id} {ssd}: {error}");
+        }
+        let error = write_record(dir.path(), &record("../escaped"))
+            .unwrap_err()
+            .to_string();
+        assert!(error.contains(".."), "{error}");
+        assert!(!dir.path().join("escaped.json").exists());
+    }
+
+    #[cfg(unix)]
+    #[test]
+    fn records_are_never_written_through_a_link() {
+        let dir = tempfile::tempdir().unwrap();
+        let outside = tempfile::tempdir().unwrap();
+        std::os::unix::fs::symlink(outside.path(), dir.path().join(RECORDS_DIR)).unwrap();
+        let error = write_record(dir.path(), &record("c"))
+            .unwrap_err()
+            .to_string();
+        assert!(error.contains("symbolic link"), "{error}");
+        assert_eq!(std::fs::read_dir(outside.path()).unwrap().count(), 0);
+    }
+
+    #[test]
+    fn a_manifest_that_is_no_regular_file_is_refused() {
+        let dir = tempfile::tempdir().unwrap();
+        std::fs::create_dir(dir.path().join(MANIFEST)).unwrap();
+        let error = read_manifest(dir.path()).unwrap_err().to_string();
+        assert!(error.contains("not a regular file"), "{error}");
     }
 }

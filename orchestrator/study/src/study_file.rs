@@ -306,12 +306,21 @@ impl Reader<'_> {
 /// (naming the file, line and key). Ranges are checked later, by [`StudyConfig::validate`]
 /// after the command line's overrides, and located with [`Loaded::locate`].
 pub fn load(path: &Path) -> Result<Loaded, StudyFileError> {
-    let text = std::fs::read_to_string(path).map_err(|cause| StudyFileError::Read {
-        path: path.to_owned(),
-        cause,
-    })?;
+    // A regular file of at most MAX_STUDY_FILE_BYTES: `--config /dev/zero` or a 100 MB
+    // file is refused before it is read, not after it took gigabytes.
+    let cap = orchestrator::fmu::ByteSize(MAX_STUDY_FILE_BYTES);
+    let text =
+        orchestrator::confine::read_text_capped(path, cap, "no option: a study file is a few KiB")
+            .map_err(|e| StudyFileError::Read {
+                path: path.to_owned(),
+                cause: std::io::Error::other(e),
+            })?;
     parse(path, &text)
 }
+
+/// Largest study file read (a study file is a few KiB; a thousand times that is a mistake
+/// or an attack).
+pub const MAX_STUDY_FILE_BYTES: u64 = 4 << 20;
 
 /// [`load`] of `text` read from `path`.
 ///
@@ -1248,5 +1257,16 @@ mod tests {
         assert_eq!(loaded.config.deck.x_mon, 50.0 * 0.3048);
         assert_eq!(loaded.config.deck.b, 12.0);
         assert_eq!(loaded.config.approach, 20.0);
+    }
+
+    #[test]
+    fn a_study_file_is_a_regular_file_of_bounded_size() {
+        let error = load(Path::new("/dev/zero")).unwrap_err().to_string();
+        assert!(error.contains("not a regular file"), "{error}");
+        let dir = tempfile::tempdir().unwrap();
+        let big = dir.path().join("big.toml");
+        std::fs::write(&big, vec![b'#'; (MAX_STUDY_FILE_BYTES + 1) as usize]).unwrap();
+        let error = load(&big).unwrap_err().to_string();
+        assert!(error.contains("larger than the limit of 4MiB"), "{error}");
     }
 }

@@ -708,3 +708,23 @@ fn the_file_size_limit_gives_whole_rows_and_the_marker_not_a_kill() {
         .collect();
     assert!(left.is_empty(), "temporary files left: {left:?}");
 }
+
+#[test]
+fn a_folder_systems_own_description_is_refused_as_out() {
+    let dir = tempfile::tempdir().unwrap();
+    let archive = write_system(dir.path());
+    let folder = dir.path().join("folder");
+    let mut zip = zip::ZipArchive::new(std::fs::File::open(&archive).unwrap()).unwrap();
+    zip.extract(&folder).unwrap();
+    let ssd = folder.join("SystemStructure.ssd");
+    let before = std::fs::read(&ssd).unwrap();
+    let output = cosim()
+        .args(["run", folder.to_str().unwrap(), "--step", "0.1", "--out"])
+        .arg(&ssd)
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert_ne!(output.status.code(), Some(0), "{stderr}");
+    assert!(stderr.contains("refusing to overwrite"), "{stderr}");
+    assert_eq!(std::fs::read(&ssd).unwrap(), before);
+}

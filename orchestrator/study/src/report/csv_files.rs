@@ -8,11 +8,13 @@ use crate::config::left_tire;
 use crate::report::ReportError;
 use crate::results::StudyResults;
 
+/// A CSV writer on a file created without following a link at its name.
 fn writer(path: &Path) -> Result<csv::Writer<std::fs::File>, ReportError> {
-    csv::Writer::from_path(path).map_err(|source| ReportError::Csv {
+    let file = orchestrator::confine::create_file(path).map_err(|e| ReportError::Io {
         path: path.to_owned(),
-        source,
-    })
+        source: std::io::Error::other(e),
+    })?;
+    Ok(csv::Writer::from_writer(file))
 }
 
 fn rows(
@@ -168,9 +170,12 @@ pub(crate) fn write_all(
         )?);
     }
     let histories = out_dir.join("histories");
-    std::fs::create_dir_all(&histories).map_err(|source| ReportError::Io {
-        path: histories.clone(),
-        source,
+    // Never a `histories/` linked elsewhere.
+    orchestrator::confine::create_dir_below(out_dir, Path::new("histories")).map_err(|e| {
+        ReportError::Io {
+            path: histories.clone(),
+            source: std::io::Error::other(e),
+        }
     })?;
     let mut history_header = vec!["time".to_owned(), "bridge.w_mon".to_owned()];
     history_header.extend((0..axles).map(left_tire));

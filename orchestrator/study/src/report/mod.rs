@@ -131,11 +131,16 @@ pub struct ReportFiles {
     pub all: Vec<PathBuf>,
 }
 
+/// Write a report file, never through a symbolic link at its name
+/// (`orchestrator::confine::create_file`).
 pub(crate) fn write_file(path: &Path, text: &str) -> Result<PathBuf, ReportError> {
-    std::fs::write(path, text).map_err(|source| ReportError::Io {
+    let fail = |source| ReportError::Io {
         path: path.to_owned(),
         source,
-    })?;
+    };
+    let mut file =
+        orchestrator::confine::create_file(path).map_err(|e| fail(std::io::Error::other(e)))?;
+    std::io::Write::write_all(&mut file, text.as_bytes()).map_err(fail)?;
     Ok(path.to_owned())
 }
 

@@ -102,18 +102,35 @@ impl Slave for Wide {
     }
 }
 
-/// Seconds to describe, wire and run one step with `n` variables per side.
-fn set_up(n: usize) -> Result<f64> {
-    let (outputs, inputs) = (description(n, "output"), description(n, "input"));
+/// CPU seconds this process has used (user + system, from `/proc/self/stat`, in the
+/// kernel's 100 Hz ticks): on a shared machine the wall time measures the neighbours too.
+fn cpu_seconds() -> f64 {
+    let stat = std::fs::read_to_string("/proc/self/stat").unwrap_or_default();
+    // Fields after the command name in parentheses; utime and stime are the 14th and 15th.
+    let after = stat.rsplit_once(')').map_or("", |(_, rest)| rest);
+    let fields: Vec<&str> = after.split_whitespace().collect();
+    let ticks = |i: usize| {
+        fields
+            .get(i)
+            .and_then(|f| f.parse::<f64>().ok())
+            .unwrap_or(0.0)
+    };
+    (ticks(11) + ticks(12)) / 100.0
+}
+
+/// Seconds to describe, to wire, and to run one step with `n` variables per side.
+fn set_up(n: usize, outputs: &str, inputs: &str) -> Result<[f64; 3]> {
     let clock = Instant::now();
     let mut system = System::new("wide");
-    let source = ModelDescription::from_xml(&outputs)?;
-    let sink = ModelDescription::from_xml(&inputs)?;
+    let source = ModelDescription::from_xml(outputs)?;
+    let sink = ModelDescription::from_xml(inputs)?;
     system.add_described_component("a", Path::new("a.fmu"), source)?;
     system.add_described_component("b", Path::new("b.fmu"), sink)?;
+    let described = clock.elapsed().as_secs_f64();
     for i in 1..=n {
         system.connect(&format!("a.v[{i}]"), &format!("b.v[{i}]"))?;
     }
+    let wired = clock.elapsed().as_secs_f64();
     let slaves: Vec<Box<dyn Slave>> = ["a", "b"]
         .iter()
         .map(|name| {
@@ -129,26 +146,42 @@ fn set_up(n: usize) -> Result<f64> {
     };
     let mut recorder = MemoryRecorder::default();
     master::run_slaves(&system, slaves, &options, &mut recorder, &mut |_, _| {})?;
-    Ok(clock.elapsed().as_secs_f64())
+    let ran = clock.elapsed().as_secs_f64();
+    Ok([described, wired - described, ran - wired])
 }
 
 fn main() -> Result<()> {
+    let sizes: Vec<usize> = match std::env::args().nth(1) {
+        Some(n) => vec![n.parse()?],
+        None => vec![10_000, 20_000, 50_000, 100_000],
+    };
     println!(
-        "{:>8} {:>12} {:>16}",
-        "N", "set-up (s)", "per variable (us)"
+        "{:>8} {:>10} {:>10} {:>10} {:>10} {:>14} {:>8}",
+        "N", "read (s)", "wire (s)", "run (s)", "total (s)", "per var (us)", "CPU (s)"
     );
-    let sizes = [10_000, 20_000, 50_000, 100_000];
     let mut times = Vec::new();
-    for n in sizes {
-        let t = set_up(n)?;
-        println!("{n:>8} {t:>12.3} {:>16.2}", t / n as f64 * 1e6);
-        times.push(t);
+    for &n in &sizes {
+        let (outputs, inputs) = (description(n, "output"), description(n, "input"));
+        let cpu = cpu_seconds();
+        let [read, wire, run] = set_up(n, &outputs, &inputs)?;
+        let cpu = cpu_seconds() - cpu;
+        let t = read + wire + run;
+        println!(
+            "{n:>8} {read:>10.3} {wire:>10.3} {run:>10.3} {t:>10.3} {:>14.2} {cpu:>8.2}",
+            t / n as f64 * 1e6
+        );
+        times.push(cpu.max(0.01));
     }
-    let ratio = times[times.len() - 1] / times[0];
-    println!(
-        "ratio 10^5 / 10^4 = {ratio:.1} (linear: about 10, quadratic: about 100); \
-         10^5 in {:.2} s (target < 1 s)",
-        times[times.len() - 1]
-    );
+    if sizes.len() > 1 {
+        let ratio = times[times.len() - 1] / times[0];
+        let span = sizes[sizes.len() - 1] as f64 / sizes[0] as f64;
+        println!(
+            "CPU time ratio {ratio:.1} for {span:.0}x the variables (linear: about {span:.0}, \
+             quadratic: about {:.0}); {} variables in {:.2} CPU s (target < 1 s)",
+            span * span,
+            sizes[sizes.len() - 1],
+            times[times.len() - 1]
+        );
+    }
     Ok(())
 }

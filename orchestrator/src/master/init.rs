@@ -8,6 +8,8 @@
 //! if the fixed-point iteration contracts, else [`MasterError::AlgebraicLoop`] names the
 //! inputs still moving.
 
+use std::collections::HashMap;
+
 use fmi2_schema::{DataType, StartValue};
 
 use crate::fmu::FmuError;
@@ -149,17 +151,22 @@ fn moved(new: f64, old: f64, tolerance: f64) -> bool {
 
 /// Start the input buffers at the values the FMU starts from.
 fn seed_inputs(node: &mut Node, component: &crate::ssp::Component) {
+    // Indexes made once: a search per input made set-up quadratic in the inputs. The first
+    // variable of a (value reference, type) and the first setting of a name win, as the
+    // searches found them.
+    let mut by_reference = HashMap::new();
+    for v in component.description.variables() {
+        by_reference
+            .entry((v.value_reference, v.data_type()))
+            .or_insert(v);
+    }
+    let mut settings = HashMap::new();
+    for (name, value) in &component.parameters {
+        settings.entry(name.as_str()).or_insert(value);
+    }
     let start_of = |vr: u32, data_type: DataType| -> Option<Value> {
-        let variable = component
-            .description
-            .variables()
-            .iter()
-            .find(|v| v.value_reference == vr && v.data_type() == Some(data_type))?;
-        if let Some((_, value)) = component
-            .parameters
-            .iter()
-            .find(|(name, _)| *name == variable.name)
-        {
+        let variable = *by_reference.get(&(vr, Some(data_type)))?;
+        if let Some(&value) = settings.get(variable.name.as_str()) {
             return Some(value.clone());
         }
         Some(match variable.start()? {

@@ -375,8 +375,9 @@ impl System {
     /// Add a connection between declared connectors after checking direction, types and
     /// that the input is not fed already.
     pub fn add_connection(&mut self, connection: Connection) -> Result<(), SspError> {
-        let start_name = self.endpoint_name(connection.start);
-        let end_name = self.endpoint_name(connection.end);
+        // Names only for messages: formatted when a check fails, not per connection.
+        let start_name = || self.endpoint_name(connection.start);
+        let end_name = || self.endpoint_name(connection.end);
         let start =
             &self.components[connection.start.component].connectors[connection.start.connector];
         let end = &self.components[connection.end.component].connectors[connection.end.connector];
@@ -385,22 +386,22 @@ impl System {
             ConnectorKind::Output | ConnectorKind::CalculatedParameter
         ) {
             return Err(SspError::BadDirection {
-                start: start_name,
-                end: end_name,
+                start: start_name(),
+                end: end_name(),
                 reason: format!("the start is an {}, not an output", start.kind.as_str()),
             });
         }
         if end.kind != ConnectorKind::Input {
             return Err(SspError::BadDirection {
-                start: start_name,
-                end: end_name,
+                start: start_name(),
+                end: end_name(),
                 reason: format!("the end is an {}, not an input", end.kind.as_str()),
             });
         }
         if start.data_type != end.data_type {
             return Err(SspError::TypeMismatch {
-                start: start_name,
-                end: end_name,
+                start: start_name(),
+                end: end_name(),
                 start_type: start.data_type,
                 end_type: end.data_type,
             });
@@ -409,9 +410,9 @@ impl System {
             && let Some(first) = self.connections.iter().find(|c| c.end == connection.end)
         {
             return Err(SspError::InputFedTwice {
-                input: end_name,
+                input: end_name(),
                 first: self.endpoint_name(first.start),
-                second: start_name,
+                second: start_name(),
             });
         }
         self.fed_inputs.insert(connection.end);

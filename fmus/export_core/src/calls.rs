@@ -153,12 +153,12 @@ impl<M: CoSimModel, A: Abi> Instance<M, A> {
         if !start_time.is_finite() {
             return Err(format!("startTime = {start_time} is not finite"));
         }
-        if let Some(stop) = stop_time {
-            if !(stop >= start_time) {
-                return Err(format!(
-                    "stopTime = {stop} is before startTime = {start_time} (or not a number)"
-                ));
-            }
+        if let Some(stop) = stop_time
+            && (stop.is_nan() || stop < start_time)
+        {
+            return Err(format!(
+                "stopTime = {stop} is before startTime = {start_time} (or not a number)"
+            ));
         }
         self.start_time = start_time;
         self.time = start_time;

@@ -17,12 +17,15 @@ pub struct Dimension {
     pub rad: i32,
 }
 
+/// A row of [`KNOWN`]: name, the exponents of kg, m, s and rad, and the envelope.
+type Known = (&'static str, i32, i32, i32, i32, (f64, f64));
+
 /// (name, kg, m, s, rad, envelope) for every unit the glue can declare. The envelope is the
 /// range a Real *parameter* in that unit gets when its unit declares no bounds of its own:
 /// what any road, vehicle or bridge can have in SI, with orders of magnitude to spare, so
 /// that a junk value (`1e300`, `-1e300`) is refused at the boundary while every real one
 /// passes (the model still checks its own conditions, such as a positive mass).
-const KNOWN: &[(&str, i32, i32, i32, i32, (f64, f64))] = &[
+const KNOWN: &[Known] = &[
     ("s", 0, 0, 1, 0, (-1e6, 1e6)),
     ("Hz", 0, 0, -1, 0, (0.0, 1e6)),
     ("m", 0, 1, 0, 0, (-1e6, 1e6)),

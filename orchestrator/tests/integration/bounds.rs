@@ -29,7 +29,7 @@ const UNITS: [&str; 7] = [
 ];
 
 /// A case that has not returned by then hangs.
-const DEADLINE: Duration = Duration::from_secs(300);
+const DEADLINE: Duration = Duration::from_secs(120);
 
 /// Both builds of every unit.
 fn builds() -> Vec<(String, PathBuf)> {

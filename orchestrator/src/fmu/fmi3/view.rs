@@ -69,12 +69,16 @@ fn scalar(v: &v3::Variable) -> Option<v2::ScalarVariable> {
         v3::Variable::Float64(_) => {
             sv.real = Some(v2::RealType {
                 unit: a.unit.clone(),
+                min: a.min.as_deref().and_then(|s| s.parse().ok()),
+                max: a.max.as_deref().and_then(|s| s.parse().ok()),
                 start: start.and_then(|s| s.parse().ok()),
                 ..v2::RealType::default()
             })
         }
         v3::Variable::Int32(_) => {
             sv.integer = Some(v2::IntegerType {
+                min: a.min.as_deref().and_then(|s| s.parse().ok()),
+                max: a.max.as_deref().and_then(|s| s.parse().ok()),
                 start: start.and_then(|s| s.parse().ok()),
                 ..v2::IntegerType::default()
             })

@@ -1,0 +1,83 @@
+//! The study's readers of untrusted text never panic: mutated study files (the template
+//! `--write-config` writes and the shipped example) through the study-file parser and the
+//! configuration's checks, and mutated plan manifests through `read_manifest` with its name
+//! checks. Seeded and bounded: a few seconds in CI (`BRIDGE_FUZZ_CASES` raises the count).
+
+use std::panic::{AssertUnwindSafe, catch_unwind};
+use std::path::Path;
+
+use abi_harness::mutate::{Mutator, cases};
+use bridge_study::record::{self, MANIFEST};
+use bridge_study::study_file;
+
+fn no_panic(what: &str, case: usize, input: &[u8], check: impl FnOnce()) {
+    if catch_unwind(AssertUnwindSafe(check)).is_err() {
+        panic!(
+            "{what}: case {case} panicked on {:?}",
+            String::from_utf8_lossy(input)
+        );
+    }
+}
+
+#[test]
+fn mutated_study_files_never_panic_the_parser_or_the_checks() {
+    let example =
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/study_beam_half_car.toml");
+    let originals = [
+        study_file::write_defaults(),
+        std::fs::read_to_string(&example).unwrap(),
+    ];
+    let mut mutator = Mutator::new(2727);
+    let mut accepted = 0;
+    for case in 0..cases(1500) {
+        let input = mutator.mutate(originals[case % originals.len()].as_bytes());
+        no_panic("study file", case, &input, || {
+            let text = String::from_utf8_lossy(&input);
+            if let Ok(loaded) = study_file::parse(Path::new("fuzz.toml"), &text) {
+                accepted += 1;
+                let _ = loaded.config.validate();
+            }
+        });
+    }
+    assert!(accepted > 20, "only {accepted} mutated study files parsed");
+}
+
+#[test]
+fn mutated_manifests_never_panic_the_reader() {
+    let dir = tempfile::tempdir().unwrap();
+    let original = format!(
+        r#"{{"format":"{}","version":"0","command_line":"cosim study --plan p","arguments":[],"parts":[{{"bridge":"plate","deck_span":34.29,"cases":[{{"id":"one-way_40mph_seed1","kind":"truck","coupling":"one-way","speed_mph":40.0,"seed":1,"stop_time":3.5,"step":0.001,"ssd":"ssp/one-way_40mph_seed1.ssd","record":["bridge.w_mon"],"history":true,"depends_on":null}},{{"id":"peak-load_40mph_seed1","kind":"truck","coupling":"peak-load","speed_mph":40.0,"seed":1,"stop_time":3.5,"step":0.001,"ssd":"ssp/peak-load_40mph_seed1.ssd","record":["bridge.w_mon"],"history":false,"depends_on":{{"case":"one-way_40mph_seed1","takes":"peak_axle_tire"}}}}]}}]}}"#,
+        record::MANIFEST_FORMAT
+    );
+    std::fs::write(dir.path().join(MANIFEST), &original).unwrap();
+    assert!(
+        record::read_manifest(dir.path()).is_ok(),
+        "the unmutated manifest reads"
+    );
+    let mut mutator = Mutator::new(2828);
+    let mut accepted = 0;
+    for case in 0..cases(1500) {
+        let input = mutator.mutate(original.as_bytes());
+        std::fs::write(dir.path().join(MANIFEST), &input).unwrap();
+        no_panic("manifest", case, &input, || {
+            if let Ok(manifest) = record::read_manifest(dir.path()) {
+                accepted += 1;
+                // What is accepted names nothing outside the plan folder.
+                for case in manifest.parts.iter().flat_map(|p| &p.cases) {
+                    assert!(
+                        !case.id.contains('/') && case.id != "." && case.id != "..",
+                        "{}",
+                        case.id
+                    );
+                    let escapes = case.ssd.starts_with('/')
+                        || case
+                            .ssd
+                            .split('/')
+                            .any(|p| p.is_empty() || p == "." || p == "..");
+                    assert!(!escapes, "{}", case.ssd);
+                }
+            }
+        });
+    }
+    assert!(accepted > 20, "only {accepted} mutated manifests read");
+}

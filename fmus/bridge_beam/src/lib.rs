@@ -107,6 +107,10 @@ impl CoSimModel for BridgeBeamUnit {
             .integer_parameter("spans", "Number of spans, 1 to 3 (continuous over interior supports at L and L + L2)", |m, _| m.spans, |m, _, v| m.spans = v)
             .parameter("L2", "m", "Length of the second span (spans >= 2)", |m, _| m.params.l2, |m, _, v| m.params.l2 = v)
             .parameter("L3", "m", "Length of the third span (spans = 3)", |m, _| m.params.l3, |m, _, v| m.params.l3 = v)
+            // Each mode costs a few numbers per load: a thousand is far beyond convergence
+            // and far below an allocation that hurts (2^31 modes would be 16 GB).
+            .bounds("modes", 1.0, 1000.0)
+            .bounds("spans", 1.0, bridge_beam_model::MAX_SPANS as f64)
             ;
         let table = load_rows(table, &LoadTexts {
             force: "Load (down), held over the communication step; 0 when unconnected",

@@ -255,7 +255,16 @@ impl<K: DeckKind> CoSimModel for DeckUnit<K> {
             w_mon: "Deck deflection at the monitor point (down)",
             f: "Natural frequencies of the modes kept, ascending; 0 beyond the modes kept",
         })
-        .calculated_parameters("Dxy", 0, "N.m", "Twisting rigidity Dxy = (H - D1)/2 of the plate rigidities", |m, _| m.dxy);
+        .calculated_parameters("Dxy", 0, "N.m", "Twisting rigidity Dxy = (H - D1)/2 of the plate rigidities", |m, _| m.dxy)
+        // The plate's own limits on its mode counts, declared so the exporter enforces them
+        // (their product only where they are used).
+        .bounds(PARAMS[MODES_M].name, 1.0, bridge_plate_model::MAX_MODES_PER_DIRECTION as f64)
+        .bounds(PARAMS[MODES_N].name, 1.0, bridge_plate_model::MAX_MODES_PER_DIRECTION as f64);
+        let table = if K::USES_MODE_COUNTS {
+            table.budget(&[PARAMS[MODES_M].name, PARAMS[MODES_N].name], bridge_plate_model::MAX_MODES as f64, "modes")
+        } else {
+            table
+        };
         effect_rows(table, true)
     }
 

@@ -81,7 +81,7 @@ fn stepped(c: *mut c_void, n: usize) {
     // SAFETY: a live handle of this test, used by one thread.
     unsafe {
         let status = with_instance::<Dummy, TestAbi>(c, "setup", INSTANTIATED, |inst| {
-            inst.set_start_time(0.0)?;
+            inst.set_experiment(0.0, None)?;
             inst.enter_initialization();
             Ok(Status::Ok)
         });

@@ -152,6 +152,8 @@ impl VehicleKind for Hs20 {
                 |m, _| m.kind.coupling, |m, _, v| m.kind.coupling = v)
             .integer_parameter("friction_law", "Leaf-spring friction: 1 = elasto-plastic (default); 2 = +Fy sign(relative velocity) added to the spring force, as the dissertation states it",
                 |m, _| m.kind.friction_law, |m, _, v| m.kind.friction_law = v)
+            .bounds("coupling", 1.0, 3.0)
+            .bounds("friction_law", 1.0, 2.0)
     }
 
     fn build(&self) -> Result<Truck, ModelError> {

@@ -177,6 +177,10 @@ fn insert(table: &mut toml::Table, path: &[String], value: toml::Value) -> Resul
     Ok(())
 }
 
+/// Largest study file read (a study file is a few KiB; a thousand times that is a mistake
+/// or an attack).
+pub const MAX_STUDY_FILE_BYTES: u64 = 4 << 20;
+
 /// Read the study file `path` (none: the embedded defaults) and apply `sets` (`KEY=VALUE`).
 ///
 /// # Errors
@@ -185,12 +189,27 @@ fn insert(table: &mut toml::Table, path: &[String], value: toml::Value) -> Resul
 /// checked by [`StudyConfig::validate`] and located with [`Loaded::locate`].
 pub fn load(path: Option<&Path>, sets: &[String]) -> Result<Loaded, FileError> {
     let text = match path {
-        Some(path) => std::fs::read_to_string(path).map_err(|cause| FileError::Read {
+        // A regular file of at most MAX_STUDY_FILE_BYTES: `--config /dev/zero` or a 100 MB
+        // file is refused before it is read, not after it took gigabytes.
+        Some(path) => orchestrator::confine::read_text_capped(
+            path,
+            orchestrator::fmu::ByteSize(MAX_STUDY_FILE_BYTES),
+            "no option: a study file is a few KiB",
+        )
+        .map_err(|e| FileError::Read {
             path: path.to_owned(),
-            cause,
+            cause: std::io::Error::other(e),
         })?,
         None => String::new(),
     };
+    parse(path, text, sets)
+}
+
+/// [`load`] of `text`, the contents of the study file `path` (none: the embedded defaults).
+///
+/// # Errors
+/// As [`load`], but for reading the file.
+pub fn parse(path: Option<&Path>, text: String, sets: &[String]) -> Result<Loaded, FileError> {
     let shown = path.unwrap_or(Path::new("(defaults)"));
     // The file alone first, so that its errors carry its lines.
     let mut config: StudyConfig =
@@ -520,6 +539,17 @@ pub fn keys_markdown() -> String {
 mod tests {
     use super::*;
     use crate::bridges::Bridge;
+
+    #[test]
+    fn a_study_file_is_a_regular_file_of_bounded_size() {
+        let error = load(Some(Path::new("/dev/zero")), &[]).unwrap_err().to_string();
+        assert!(error.contains("not a regular file"), "{error}");
+        let dir = tempfile::tempdir().unwrap();
+        let big = dir.path().join("big.toml");
+        std::fs::write(&big, vec![b'#'; (MAX_STUDY_FILE_BYTES + 1) as usize]).unwrap();
+        let error = load(Some(&big), &[]).unwrap_err().to_string();
+        assert!(error.contains("larger than the limit of 4MiB"), "{error}");
+    }
 
     fn parse_text(text: &str, sets: &[&str]) -> Result<Loaded, FileError> {
         let dir = tempfile::tempdir().unwrap();

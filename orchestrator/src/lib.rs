@@ -1,14 +1,14 @@
-//! A general FMI 2.0 Co-Simulation master.
+//! A general FMI 2.0 and FMI 3.0 Co-Simulation master.
 //!
 //! It runs FMUs that any tool built, connected as an SSP system, with a fixed communication
 //! step: [`fmu`] imports `.fmu` files into safe instances, [`ssp`] reads and writes SSP
 //! systems, [`master`] couples [`slave`]s (an FMU instance is one) with a registered
-//! algorithm (Jacobi, Gauss–Seidel) and [`results`] streams the recorded variables to CSV.
+//! algorithm (Jacobi, Gauss–Seidel, the iterative strong coupling) and [`results`] streams the recorded variables to CSV.
 //! The `cosim` binary (package `cosim`, `orchestrator/cli`) is the command-line front end
 //! (`cosim --help`; `cargo cosim …` from the workspace).
 //!
-//! Nothing here knows about the units of this workspace; only the FMI 2.0 and SSP 1.0
-//! standards are assumed. All unsafe code is in [`fmu`].
+//! Nothing here knows about the units of this workspace; only the FMI 2.0, FMI 3.0 and
+//! SSP 1.0 standards are assumed. All unsafe code is in [`fmu`].
 //!
 //! ```no_run
 //! use std::path::Path;

@@ -1,9 +1,9 @@
 //! The master's view of one co-simulation participant: the [`Slave`] trait.
 //!
 //! The master never calls an FMU directly; it calls a `Slave`. An FMI 2.0 [`Instance`]
-//! is one (`fmu/slave.rs`), an in-process mock in the tests is another, and a slave of
-//! another kind (an FMI 3.0 instance, a remote process) would be a third, added without
-//! touching the coupling algorithms.
+//! is one (`fmu/slave.rs`), an FMI 3.0 instance is another (`fmu/fmi3`), an in-process mock
+//! in the tests a third; a slave of yet another kind (a remote process, say) would be added
+//! without touching the coupling algorithms.
 //!
 //! [`Instance`]: crate::fmu::Instance
 

@@ -13,8 +13,8 @@
 //!   so a master may retry with a smaller step (`fmi2Discard`);
 //! - an error: `Err(ModelError)` (`fmi2Error`); a panic is the exporter's fatal error.
 //!
-//! An exporter (`fmi2-export` today, an FMI 3.0 one later) maps all of it to its C ABI and
-//! its modelDescription; nothing here names an FMI type, status or function.
+//! An exporter (`fmi2-export` and `fmi3-export`, both over `export-core`) maps all of it to
+//! its C ABI and its modelDescription; nothing here names an FMI type, status or function.
 #![forbid(unsafe_code)]
 
 mod derivatives;

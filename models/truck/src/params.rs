@@ -410,9 +410,51 @@ mod tests {
 
     #[test]
     fn table_covers_every_scalar() {
-        // 6 body masses/inertias + 6 axle ones + L1..L8 + S1..S3 + D1..D3 + 5 arrays of 6
-        // + speed, x0, y0, friction_beta, max_substep.
-        assert_eq!(PARAMS.len(), 6 + 6 + 8 + 3 + 3 + 30 + 5);
+        // Every number of the serialized parameters (array elements one by one; the enums
+        // serialize as names) is one row's, and each row reaches a different one: a field
+        // added to `TruckParams` without a row, or a row on the wrong field, fails here.
+        fn numbers(value: &serde_json::Value, path: String, out: &mut Vec<(String, f64)>) {
+            match value {
+                serde_json::Value::Number(n) => out.push((path, n.as_f64().unwrap())),
+                serde_json::Value::Array(items) => {
+                    for (i, item) in items.iter().enumerate() {
+                        numbers(item, format!("{path}[{i}]"), out);
+                    }
+                }
+                serde_json::Value::Object(fields) => {
+                    for (name, item) in fields {
+                        numbers(item, format!("{path}.{name}"), out);
+                    }
+                }
+                _ => {}
+            }
+        }
+        let leaves = |p: &TruckParams| {
+            let mut out = Vec::new();
+            numbers(&serde_json::to_value(p).unwrap(), String::new(), &mut out);
+            out
+        };
+        let defaults = leaves(&TruckParams::default());
+        assert_eq!(PARAMS.len(), defaults.len());
+        let mut reached = Vec::new();
+        for f in PARAMS {
+            let mut p = TruckParams::default();
+            (f.set)(&mut p, -12345.5);
+            let changed: Vec<String> = leaves(&p)
+                .into_iter()
+                .zip(&defaults)
+                .filter(|(now, before)| now.1 != before.1)
+                .map(|(now, _)| now.0)
+                .collect();
+            assert_eq!(changed.len(), 1, "{} sets {changed:?}", f.name);
+            assert!(
+                !reached.contains(&changed[0]),
+                "{} repeats {}",
+                f.name,
+                changed[0]
+            );
+            reached.push(changed[0].clone());
+        }
     }
 
     #[test]

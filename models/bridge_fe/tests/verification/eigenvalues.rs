@@ -78,6 +78,9 @@ fn t_beam_deck_mode_for_mode() {
     };
     let levy = levy_sorted(&p);
     let fe = fe_sorted(&p, 16, 8, 12);
+    // `zip` stops at the shorter list: both must hold the 12 modes compared.
+    assert_eq!(fe.len(), 12, "FE modes");
+    assert!(levy.len() >= fe.len(), "{} Levy modes", levy.len());
     for (k, (f, l)) in fe.iter().zip(&levy).enumerate() {
         let d = rel(*f, *l);
         assert!(d > -1e-9 && d < 3e-3, "mode {k}: FE {f} Levy {l}");

@@ -1,14 +1,13 @@
-"""fmpy drives bridge_plate.fmu with moving loads and reproduces the Rust plate model.
+"""What the fmpy checks of the two deck units share: Wu's plate, an HS20-44's wheel loads, the
+input tables, and the comparison with the Rust model (tests/src/reference/bridge_*.rs).
 
 fmpy applies the inputs at t_k, calls fmi2DoStep(t_k, h) and records at t_k+1, so the row at
 t_k+1 holds the deflection after a step with the loads of t_k held (the unit's zero-order
-hold), read at the positions of t_k. The reference (tests/src/reference/bridge_plate.rs) is
-given exactly those held inputs and the same step sizes.
+hold), read at the positions of t_k. The reference is given exactly those held inputs and the
+same step sizes.
 """
 import fmpy
 import numpy as np
-import pytest
-from fmpy.fmi1 import FMICallException
 
 from conftest import fmu_path, reference
 
@@ -24,6 +23,17 @@ LOADS = 6
 INPUTS = [f"{v}[{i}]" for i in range(1, LOADS + 1) for v in ("F", "x", "y")]
 OUTPUTS = [f"w[{i}]" for i in range(1, LOADS + 1)] + ["w_mon"]
 CONSTANTS = [f"f[{k}]" for k in range(1, 11)] + ["Dxy"]
+INTEGERS = ("modes_m", "modes_n", "model", "nx", "ny", "modes")
+# bridge_fe's own parameters, which bridge_plate does not have.
+FE_ONLY = ("model", "nx", "ny", "modes")
+
+# Wu's plate on 1.5 ft elements with 24 modes (the FE model crate's verification mesh).
+WU_MESH = {"model": 1, "nx": 24, "ny": 8, "modes": 24}
+
+# An HS20-44 on the T-beam deck: steer, tractor and trailer axles 14 ft and 30 ft apart,
+# wheels 6 ft apart, 4 / 16 / 16 kips per wheel.
+HS20 = [(w * 1000.0 * LBF, -back * FT, y * FT)
+        for back, w in ((0.0, 4.0), (14.0, 16.0), (44.0, 16.0)) for y in (3.0, -3.0)]
 
 
 def wu_plate():
@@ -47,25 +57,33 @@ def load_table(times, loads):
     return table
 
 
-def simulate(parameters, table, step, stop):
-    start_values = {}
+def start_values(unit, parameters):
+    """fmpy start values of `unit` from a parameter dict (bridge_plate skips FE_ONLY)."""
+    out = {}
     for name, value in parameters.items():
-        if name in ("modes_m", "modes_n"):
+        if unit == "bridge_plate" and name in FE_ONLY:
+            continue
+        if name in INTEGERS:
             value = int(value)
         elif name == "allow_negative_twist":
             value = bool(value)
-        start_values[name] = value
-    return fmpy.simulate_fmu(fmu_path("bridge_plate"), start_time=0.0, stop_time=stop,
-                             output_interval=step, input=table, start_values=start_values,
+        out[name] = value
+    return out
+
+
+def simulate(unit, parameters, table, step, stop):
+    return fmpy.simulate_fmu(fmu_path(unit), start_time=0.0, stop_time=stop,
+                             output_interval=step, input=table,
+                             start_values=start_values(unit, parameters),
                              output=OUTPUTS + CONSTANTS)
 
 
-def compare(parameters, table, result):
+def compare(unit, parameters, table, result):
     """Reference outputs for the inputs fmpy held over each step; the largest |w| seen."""
     # Row k+1 used the inputs applied at t_k; row 0 (at rest) those of t_0.
     applied = {name: np.concatenate([[table[name][0]], table[name][:-1]]) for name in INPUTS}
     applied["time"] = result["time"]
-    expected = reference("bridge_plate", parameters, applied)
+    expected = reference(unit, parameters, applied)
     peak = max(np.max(np.abs(expected[name])) for name in OUTPUTS)
     for name in OUTPUTS:
         # The same arithmetic on the same inputs and step sizes: agreement to rounding. The
@@ -77,57 +95,37 @@ def compare(parameters, table, result):
     return peak
 
 
-def test_wu_crossing_reproduces_the_rust_model():
+def wu_crossing(unit, parameters):
     """20,000 lb at 36 ft/s on the centre line of Wu's plate, then half a crossing of free
     vibration, 1 ms steps."""
     step, stop = 1e-3, 1.5
     times = np.arange(round(stop / step) + 1) * step
     table = load_table(times, [(20_000.0 * LBF, 0.0, 36.0 * FT, 0.0)])
-    parameters = wu_plate()
-    result = simulate(parameters, table, step, stop)
+    result = simulate(unit, parameters, table, step, stop)
     assert np.allclose(result["time"], times, rtol=0, atol=1e-12)
-    compare(parameters, table, result)
-    # The physics behind it: the largest centre deflection against table 11 (Wu et al.
-    # 0.466 in, the dissertation 0.492 in; the model with a first-order hold gives 0.4856 in).
-    w_max = np.max(result["w_mon"]) / INCH
-    assert abs(w_max - 0.466) / 0.466 < 0.10, w_max
-    assert abs(w_max - 0.4856) / 0.4856 < 0.01, w_max
-    # Under the load: zero where it enters and once it has left the deck (x > a).
-    assert result["w[1]"][0] == 0.0
-    off = table["x[1]"][:-1] > parameters["a"]
-    assert np.all(result["w[1]"][1:][off] == 0.0) and np.any(off)
-    assert np.all(result["w[1]"][1:][~off][1:] > 0.0)
+    return table, result
 
 
-# An HS20-44 on the T-beam deck: steer, tractor and trailer axles 14 ft and 30 ft apart,
-# wheels 6 ft apart, 4 / 16 / 16 kips per wheel.
-HS20 = [(w * 1000.0 * LBF, -back * FT, y * FT)
-        for back, w in ((0.0, 4.0), (14.0, 16.0), (44.0, 16.0)) for y in (3.0, -3.0)]
-
-
-@pytest.mark.parametrize("parameters", [
-    {},  # the unit's defaults: chapter VII T-beam deck, D1 = 0, 8 x 6 modes
-    {"zeta": 0.02, "modes_m": 4, "modes_n": 2, "x_mon": 10.0, "y_mon": -2.0},
-    {"D1": 0.15 * 0.2575e9 * LBF * FT, "allow_negative_twist": 1, "modes_m": 6},
-])
-def test_truck_crossing_the_t_beam_deck_reproduces_the_rust_model(parameters):
-    step, speed = 2e-3, 25.0
-    stop = 2.0
+def truck_crossing(unit, parameters):
+    """The HS20-44 at 25 m/s from 5 m onto the deck, 2 s at 2 ms; the largest |w| seen."""
+    step, speed, stop = 2e-3, 25.0, 2.0
     times = np.arange(round(stop / step) + 1) * step
     table = load_table(times, [(f, x0 + 5.0, speed, y) for f, x0, y in HS20])
-    result = simulate(parameters, table, step, stop)
-    peak = compare(parameters, table, result)
-    assert peak > 1e-3, "the truck deflects the deck by millimetres"
+    result = simulate(unit, parameters, table, step, stop)
+    return compare(unit, parameters, table, result)
 
 
-def test_negative_twist_is_refused_through_fmpy():
+def refusal_messages(unit, values):
+    """The log messages of an fmpy run of `unit` with start values `values` that must fail."""
+    import pytest
+    from fmpy.fmi1 import FMICallException
+
     messages = []
 
     def logger(component, instance, status, category, message):
         messages.append(message.decode())
 
     with pytest.raises(FMICallException):
-        fmpy.simulate_fmu(fmu_path("bridge_plate"), stop_time=0.01, output_interval=1e-3,
-                          start_values={"D1": 0.2 * 0.2575e9 * LBF * FT}, logger=logger)
-    assert any("fmi2ExitInitializationMode" in m and "D1 = " in m and "Dxy" in m
-               and "allow_negative_twist" in m for m in messages), messages
+        fmpy.simulate_fmu(fmu_path(unit), stop_time=0.01, output_interval=1e-3,
+                          start_values=values, logger=logger)
+    return messages

@@ -1,6 +1,13 @@
 #!/usr/bin/env bash
 # Every check of the project, in the order CI runs them (.ci/run calls this script).
 # Needs: the Rust toolchain, a C compiler (for the logger shim) and python3 with venv.
+#
+# The tree is compiled once in release: one `cargo build --workspace --release --all-targets`
+# builds every library, unit cdylib, binary (cosim, reference, the packager, the description
+# binaries), example and test; the packager then only copies the cdylibs into the archives
+# (`--no-build`), and the tests run what is built. No step uses `-p` or leaves the tests out:
+# either resolves the dependencies' features differently (the tests' dev-dependencies add
+# some) and would compile them again. Lint and docs are check builds (metadata only).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -9,16 +16,12 @@ step() { printf '\n==> %s\n' "$*"; }
 step "format";         cargo fmt --all --check
 step "lint";           cargo clippy --workspace --all-targets --quiet -- -D warnings
 step "docs";           RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps --quiet
-# Builds and packages every unit; fails if a committed modelDescription.xml is stale.
-step "package FMUs";   cargo fmu --check
-step "reference";      cargo build --release --quiet -p cross-checks --bin reference
-# The orchestrator and its `compose` example, driven by the cross-tool tests beside fmpy
-# (and `ring`, for tests/python/bench_vs_fmpy.py).
-step "cosim";          cargo build --release --quiet -p cosim --bin cosim
-step "examples";       cargo build --release --quiet -p orchestrator --example compose --example ring
-# In release: the tests then share every compiled dependency with the steps above instead
-# of building the whole tree a third time (CI time); the FMI panic boundary unwinds in
-# release too (profile.release keeps panic = "unwind").
+# In release: the FMI panic boundary unwinds in release too (profile.release keeps
+# panic = "unwind"). Builds the orchestrator's `compose` and `ring` examples and the
+# `reference` binary the fmpy tests drive (tests/python/bench_vs_fmpy.py runs `ring`).
+step "build";          cargo build --workspace --release --all-targets --quiet
+# Packages every unit from that build; fails if a committed modelDescription.xml is stale.
+step "package FMUs";   "${CARGO_TARGET_DIR:-target}/release/fmu-packager" --check --no-build
 step "Rust tests";     cargo test --workspace --release
 
 step "fmpy tests"

@@ -3,8 +3,14 @@
 //! A unit is a workspace package with `[package.metadata.fmu] model-identifier = "…"`, a
 //! `cdylib` library and a `<package>-model-description` binary that prints its
 //! `modelDescription.xml` (generated from the same variable table as the library, so the two
-//! cannot disagree). For each unit this tool
-//! 1. builds the library and binary in release mode (one `cargo build` for all units),
+//! cannot disagree). This tool
+//! 1. builds the workspace's libraries and binaries in release mode, one `cargo build
+//!    --workspace` and not one `-p` per unit: a `-p` build resolves the dependencies'
+//!    features for the units alone, so the workspace's own builds (`cargo cosim`) would
+//!    compile those dependencies again. `--no-build` skips this step and packages the
+//!    cdylibs of the last release build: `tests/run.sh` builds every target once (the tests'
+//!    dev-dependencies add features, so a build without them would compile again) and then
+//!    only copies its cdylibs into the archives; then, for each unit, it
 //! 2. writes the description to `<unit folder>/modelDescription.xml` (committed, so a change
 //!    of interface shows in review; `cargo fmu --check`, CI's drift check, packages too but
 //!    fails instead of rewriting a stale copy),
@@ -91,16 +97,19 @@ fn main() {
 
 fn run() -> Result<()> {
     let mut check_only = false;
+    let mut build = true;
     for arg in std::env::args().skip(1) {
         match arg.as_str() {
             "--check" => check_only = true,
+            "--no-build" => build = false,
             "-h" | "--help" => {
                 println!(
-                    "cargo fmu [--check]\n\nBuild every FMI unit in release mode and write \
+                    "cargo fmu [--check] [--no-build]\n\nBuild the workspace in release mode and write \
                      target/fmu/<modelIdentifier>.fmu (and target/fmu/fmi3/<modelIdentifier>.fmu for units that export FMI 3.0), each unit's modelDescription.xml and its \
                      page docs/units/<modelIdentifier>.md.\n  --check  also fail if a committed \
                      modelDescription.xml or unit page differs from the generated one (never \
-                     rewrites it)"
+                     rewrites it)\n  --no-build  package what the last release build made (after `cargo build \
+                     --workspace --release --all-targets`); a missing file is an error"
                 );
                 return Ok(());
             }
@@ -116,14 +125,22 @@ fn run() -> Result<()> {
         "binaries/linux64 (FMI 2.0) and binaries/x86_64-linux (FMI 3.0) need an x86_64 Linux host"
     );
 
-    let mut build = Command::new(&cargo);
-    build.args(["build", "--release", "--quiet"]);
-    for unit in &units {
-        build.args(["-p", &unit.package]);
+    if build {
+        // The whole workspace, so the dependencies' features are the workspace build's (see the
+        // module docs); `--lib --bins`: the units' cdylibs and description binaries, and no tests.
+        let status = Command::new(&cargo)
+            .args([
+                "build",
+                "--release",
+                "--quiet",
+                "--workspace",
+                "--lib",
+                "--bins",
+            ])
+            .status()
+            .context("running cargo build")?;
+        ensure!(status.success(), "cargo build --workspace --release failed");
     }
-    let status = build.status().context("running cargo build")?;
-    ensure!(status.success(), "cargo build of the units failed");
-
     let release = metadata.target_directory.join("release");
     let out_dir = metadata.target_directory.join("fmu");
     std::fs::create_dir_all(&out_dir).with_context(|| format!("creating {}", out_dir.display()))?;

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="bridge_beam" guid="{50ba95dd-366e-31c2-5129-57dcc005d531}" description="Euler-Bernoulli beam of 1 to 3 spans (simply supported ends, continuous over interior supports) by its exact modes under up to forty moving loads (y ignored), exact modal stepping" version="0.1.0" generationTool="bridge-cosim fmi2-export" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="bridge_beam" guid="{37694058-ba12-5bac-ab99-995fec91690e}" description="Euler-Bernoulli beam of 1 to 3 spans (simply supported ends, continuous over interior supports) by its exact modes under up to forty moving loads (y ignored), exact modal stepping" version="0.1.0" generationTool="bridge-cosim fmi2-export" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="bridge_beam" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="Hz">
@@ -32,31 +32,31 @@
   <DefaultExperiment startTime="0" stopTime="1" stepSize="0.001"/>
   <ModelVariables>
     <ScalarVariable name="L" valueReference="0" description="Span (supports at x = 0 and x = L)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="25"/>
+      <Real unit="m" min="-1000000" max="1000000" start="25"/>
     </ScalarVariable>
     <ScalarVariable name="EI" valueReference="1" description="Bending rigidity" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m2" start="85347000000"/>
+      <Real unit="N.m2" min="0" max="1000000000000000000" start="85347000000"/>
     </ScalarVariable>
     <ScalarVariable name="m" valueReference="2" description="Mass per length" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg/m" start="2303"/>
+      <Real unit="kg/m" min="0" max="1000000000" start="2303"/>
     </ScalarVariable>
     <ScalarVariable name="zeta" valueReference="3" description="Modal damping ratio of every mode, in [0, 1)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0"/>
+      <Real min="-1000000" max="1000000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="modes" valueReference="4" description="Number of modes kept (sin(n pi x / L), n = 1..modes)" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="10"/>
+      <Integer min="1" max="1000" start="10"/>
     </ScalarVariable>
     <ScalarVariable name="x_mon" valueReference="5" description="Monitor point along the beam (negative: midspan of the first span, L/2)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="-1"/>
+      <Real unit="m" min="-1000000" max="1000000" start="-1"/>
     </ScalarVariable>
     <ScalarVariable name="spans" valueReference="6" description="Number of spans, 1 to 3 (continuous over interior supports at L and L + L2)" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="1"/>
+      <Integer min="1" max="3" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="L2" valueReference="7" description="Length of the second span (spans &gt;= 2)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="25"/>
+      <Real unit="m" min="-1000000" max="1000000" start="25"/>
     </ScalarVariable>
     <ScalarVariable name="L3" valueReference="8" description="Length of the third span (spans = 3)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="25"/>
+      <Real unit="m" min="-1000000" max="1000000" start="25"/>
     </ScalarVariable>
     <ScalarVariable name="F[1]" valueReference="9" description="Load (down), held over the communication step; 0 when unconnected" causality="input" variability="continuous">
       <Real unit="N" start="0"/>
@@ -572,34 +572,34 @@
       <Real unit="Hz"/>
     </ScalarVariable>
     <ScalarVariable name="x_sec[1]" valueReference="180" description="Section for the load effects, along the span (negative: unused, outputs 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="-1"/>
+      <Real unit="m" min="-1000000" max="1000000" start="-1"/>
     </ScalarVariable>
     <ScalarVariable name="x_sec[2]" valueReference="181" description="Section for the load effects, along the span (negative: unused, outputs 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="-1"/>
+      <Real unit="m" min="-1000000" max="1000000" start="-1"/>
     </ScalarVariable>
     <ScalarVariable name="x_sec[3]" valueReference="182" description="Section for the load effects, along the span (negative: unused, outputs 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="-1"/>
+      <Real unit="m" min="-1000000" max="1000000" start="-1"/>
     </ScalarVariable>
     <ScalarVariable name="x_sec[4]" valueReference="183" description="Section for the load effects, along the span (negative: unused, outputs 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="-1"/>
+      <Real unit="m" min="-1000000" max="1000000" start="-1"/>
     </ScalarVariable>
     <ScalarVariable name="x_sec[5]" valueReference="184" description="Section for the load effects, along the span (negative: unused, outputs 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="-1"/>
+      <Real unit="m" min="-1000000" max="1000000" start="-1"/>
     </ScalarVariable>
     <ScalarVariable name="y_sec[1]" valueReference="185" description="Point of the section across the deck, for w_sec and a_sec (plate decks)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0"/>
+      <Real unit="m" min="-1000000" max="1000000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="y_sec[2]" valueReference="186" description="Point of the section across the deck, for w_sec and a_sec (plate decks)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0"/>
+      <Real unit="m" min="-1000000" max="1000000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="y_sec[3]" valueReference="187" description="Point of the section across the deck, for w_sec and a_sec (plate decks)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0"/>
+      <Real unit="m" min="-1000000" max="1000000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="y_sec[4]" valueReference="188" description="Point of the section across the deck, for w_sec and a_sec (plate decks)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0"/>
+      <Real unit="m" min="-1000000" max="1000000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="y_sec[5]" valueReference="189" description="Point of the section across the deck, for w_sec and a_sec (plate decks)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0"/>
+      <Real unit="m" min="-1000000" max="1000000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="M_mon" valueReference="190" description="Bending moment of the whole cross-section at the monitor point (sagging +; static solution + dynamic modal part)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>

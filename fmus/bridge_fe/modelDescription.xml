@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="bridge_fe" guid="{8711d3c4-46e3-5c80-8a3f-8d76f9b6d31c}" description="Bridge deck by finite elements (orthotropic plate or T-beam slab with girders and diaphragms; x = 0, a simply supported; y = +-b/2 free) under up to forty moving loads, exact modal stepping" version="0.1.0" generationTool="bridge-cosim fmi2-export" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="bridge_fe" guid="{95150dc2-41bc-bf10-4864-210c68bbe599}" description="Bridge deck by finite elements (orthotropic plate or T-beam slab with girders and diaphragms; x = 0, a simply supported; y = +-b/2 free) under up to forty moving loads, exact modal stepping" version="0.1.0" generationTool="bridge-cosim fmi2-export" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="bridge_fe" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="Hz">
@@ -32,85 +32,85 @@
   <DefaultExperiment startTime="0" stopTime="3.5" stepSize="0.001"/>
   <ModelVariables>
     <ScalarVariable name="a" valueReference="0" description="Span along x (simply supported edges x = 0 and x = a)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="34.29"/>
+      <Real unit="m" min="-1000000" max="1000000" start="34.29"/>
     </ScalarVariable>
     <ScalarVariable name="b" valueReference="1" description="Width along y (free edges y = -b/2 and y = +b/2)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="13.002768"/>
+      <Real unit="m" min="-1000000" max="1000000" start="13.002768"/>
     </ScalarVariable>
     <ScalarVariable name="h" valueReference="2" description="Thickness (model 1: only the mass per area rho*h enters; model 2: slab thickness)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.176784"/>
+      <Real unit="m" min="-1000000" max="1000000" start="0.176784"/>
     </ScalarVariable>
     <ScalarVariable name="rho" valueReference="3" description="Density (model 2: of the concrete)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg/m3" start="2400.6345360755076"/>
+      <Real unit="kg/m3" min="0" max="1000000" start="2400.6345360755076"/>
     </ScalarVariable>
     <ScalarVariable name="Dx" valueReference="4" description="Flexural rigidity along the span (model 1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m" start="3157022092.689666"/>
+      <Real unit="N.m" min="-10000000000000000" max="10000000000000000" start="3157022092.689666"/>
     </ScalarVariable>
     <ScalarVariable name="Dy" valueReference="5" description="Flexural rigidity across the span (model 1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m" start="349123121.69533557"/>
+      <Real unit="N.m" min="-10000000000000000" max="10000000000000000" start="349123121.69533557"/>
     </ScalarVariable>
     <ScalarVariable name="H" valueReference="6" description="Torsional rigidity H = D1 + 2 Dxy (model 1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m" start="23184486.916466948"/>
+      <Real unit="N.m" min="-10000000000000000" max="10000000000000000" start="23184486.916466948"/>
     </ScalarVariable>
     <ScalarVariable name="D1" valueReference="7" description="Poisson coupling rigidity (model 1; default 0, since nu_xy*Dy &gt; H for the T-beam deck)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m" start="0"/>
+      <Real unit="N.m" min="-10000000000000000" max="10000000000000000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="nu_xy" valueReference="8" description="Poisson ratio; not used (model 1 takes D1, model 2 its section's), shared with bridge_plate" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.2"/>
+      <Real min="-1000000" max="1000000" start="0.2"/>
     </ScalarVariable>
     <ScalarVariable name="zeta" valueReference="9" description="Modal damping ratio of every mode, 0 &lt;= zeta &lt; 1" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0"/>
+      <Real min="-1000000" max="1000000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="modes_m" valueReference="10" description="Ignored (bridge_plate's half-waves along the span; here modes rules)" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="8"/>
+      <Integer min="1" max="500" start="8"/>
     </ScalarVariable>
     <ScalarVariable name="modes_n" valueReference="11" description="Ignored (bridge_plate's lateral modes per half-wave; here modes rules)" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="6"/>
+      <Integer min="1" max="500" start="6"/>
     </ScalarVariable>
     <ScalarVariable name="x_mon" valueReference="12" description="Monitor point along the span (on the deck; default: centre of the default deck)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="17.145"/>
+      <Real unit="m" min="-1000000" max="1000000" start="17.145"/>
     </ScalarVariable>
     <ScalarVariable name="y_mon" valueReference="13" description="Monitor point across the deck from the centre line" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0"/>
+      <Real unit="m" min="-1000000" max="1000000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="allow_negative_twist" valueReference="14" description="Accept D1 &gt; H (negative twisting rigidity Dxy) instead of refusing it" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
     <ScalarVariable name="model" valueReference="15" description="Structural model: 1 = orthotropic plate (BFS elements), 2 = T-beam (slab shell, eccentric girders and diaphragms)" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="1"/>
+      <Integer min="1" max="2" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="nx" valueReference="16" description="Elements along the span (model 2: a multiple of 10)" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="20"/>
+      <Integer min="1" max="400" start="20"/>
     </ScalarVariable>
     <ScalarVariable name="ny" valueReference="17" description="Elements across the width (model 2: a multiple of 8)" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="8"/>
+      <Integer min="1" max="400" start="8"/>
     </ScalarVariable>
     <ScalarVariable name="modes" valueReference="18" description="Modes kept, the lowest of the mesh" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="20"/>
+      <Integer min="1" max="500" start="20"/>
     </ScalarVariable>
     <ScalarVariable name="girders" valueReference="19" description="Model 2: longitudinal girders, equally spaced at b/girders (the outer ones half a spacing from the edges)" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="4"/>
+      <Integer min="1" max="100" start="4"/>
     </ScalarVariable>
     <ScalarVariable name="girder_width" valueReference="20" description="Model 2: girder web width" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.21717"/>
+      <Real unit="m" min="-1000000" max="1000000" start="0.21717"/>
     </ScalarVariable>
     <ScalarVariable name="girder_height" valueReference="21" description="Model 2: girder web height below the slab" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="1.9753579999999997"/>
+      <Real unit="m" min="-1000000" max="1000000" start="1.9753579999999997"/>
     </ScalarVariable>
     <ScalarVariable name="diaphragms" valueReference="22" description="Model 2: transverse diaphragms, at x = (k + 1/2) a/diaphragms" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="5"/>
+      <Integer min="1" max="100" start="5"/>
     </ScalarVariable>
     <ScalarVariable name="diaphragm_width" valueReference="23" description="Model 2: diaphragm web width" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.21589999999999998"/>
+      <Real unit="m" min="-1000000" max="1000000" start="0.21589999999999998"/>
     </ScalarVariable>
     <ScalarVariable name="diaphragm_height" valueReference="24" description="Model 2: diaphragm web height below the slab" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="1.064514"/>
+      <Real unit="m" min="-1000000" max="1000000" start="1.064514"/>
     </ScalarVariable>
     <ScalarVariable name="E" valueReference="25" description="Model 2: Young's modulus of the concrete" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Pa" start="24131650526.089264"/>
+      <Real unit="Pa" min="0" max="10000000000000" start="24131650526.089264"/>
     </ScalarVariable>
     <ScalarVariable name="nu" valueReference="26" description="Model 2: Poisson's ratio of the concrete, in [0, 0.5)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.15"/>
+      <Real min="-1000000" max="1000000" start="0.15"/>
     </ScalarVariable>
     <ScalarVariable name="F[1]" valueReference="27" description="Load (down), held over the communication step (linear with an input derivative); 0 when unconnected" causality="input" variability="continuous">
       <Real unit="N" start="0"/>
@@ -629,34 +629,34 @@
       <Real unit="N.m"/>
     </ScalarVariable>
     <ScalarVariable name="x_sec[1]" valueReference="199" description="Section for the load effects, along the span (negative: unused, outputs 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="-1"/>
+      <Real unit="m" min="-1000000" max="1000000" start="-1"/>
     </ScalarVariable>
     <ScalarVariable name="x_sec[2]" valueReference="200" description="Section for the load effects, along the span (negative: unused, outputs 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="-1"/>
+      <Real unit="m" min="-1000000" max="1000000" start="-1"/>
     </ScalarVariable>
     <ScalarVariable name="x_sec[3]" valueReference="201" description="Section for the load effects, along the span (negative: unused, outputs 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="-1"/>
+      <Real unit="m" min="-1000000" max="1000000" start="-1"/>
     </ScalarVariable>
     <ScalarVariable name="x_sec[4]" valueReference="202" description="Section for the load effects, along the span (negative: unused, outputs 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="-1"/>
+      <Real unit="m" min="-1000000" max="1000000" start="-1"/>
     </ScalarVariable>
     <ScalarVariable name="x_sec[5]" valueReference="203" description="Section for the load effects, along the span (negative: unused, outputs 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="-1"/>
+      <Real unit="m" min="-1000000" max="1000000" start="-1"/>
     </ScalarVariable>
     <ScalarVariable name="y_sec[1]" valueReference="204" description="Point of the section across the deck, for w_sec and a_sec (plate decks)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0"/>
+      <Real unit="m" min="-1000000" max="1000000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="y_sec[2]" valueReference="205" description="Point of the section across the deck, for w_sec and a_sec (plate decks)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0"/>
+      <Real unit="m" min="-1000000" max="1000000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="y_sec[3]" valueReference="206" description="Point of the section across the deck, for w_sec and a_sec (plate decks)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0"/>
+      <Real unit="m" min="-1000000" max="1000000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="y_sec[4]" valueReference="207" description="Point of the section across the deck, for w_sec and a_sec (plate decks)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0"/>
+      <Real unit="m" min="-1000000" max="1000000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="y_sec[5]" valueReference="208" description="Point of the section across the deck, for w_sec and a_sec (plate decks)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0"/>
+      <Real unit="m" min="-1000000" max="1000000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="M_mon" valueReference="209" description="Bending moment of the whole cross-section at the monitor point (sagging +; static solution + dynamic modal part)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>

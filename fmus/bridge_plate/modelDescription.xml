@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="bridge_plate" guid="{60206036-978c-42c4-8e00-9f449853f19e}" description="Orthotropic Kirchhoff plate deck (x = 0, a simply supported; y = +-b/2 free) under up to forty moving loads, Levy modes and exact modal stepping" version="0.1.0" generationTool="bridge-cosim fmi2-export" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="bridge_plate" guid="{6e00aafb-77b2-ebb1-a50d-45909a8c0aba}" description="Orthotropic Kirchhoff plate deck (x = 0, a simply supported; y = +-b/2 free) under up to forty moving loads, Levy modes and exact modal stepping" version="0.1.0" generationTool="bridge-cosim fmi2-export" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="bridge_plate" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="Hz">
@@ -29,46 +29,46 @@
   <DefaultExperiment startTime="0" stopTime="3.5" stepSize="0.001"/>
   <ModelVariables>
     <ScalarVariable name="a" valueReference="0" description="Span along x (simply supported edges x = 0 and x = a)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="34.29"/>
+      <Real unit="m" min="-1000000" max="1000000" start="34.29"/>
     </ScalarVariable>
     <ScalarVariable name="b" valueReference="1" description="Width along y (free edges y = -b/2 and y = +b/2)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="13.002768"/>
+      <Real unit="m" min="-1000000" max="1000000" start="13.002768"/>
     </ScalarVariable>
     <ScalarVariable name="h" valueReference="2" description="Thickness (only the mass per area rho*h enters)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.176784"/>
+      <Real unit="m" min="-1000000" max="1000000" start="0.176784"/>
     </ScalarVariable>
     <ScalarVariable name="rho" valueReference="3" description="Density" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg/m3" start="2400.6345360755076"/>
+      <Real unit="kg/m3" min="0" max="1000000" start="2400.6345360755076"/>
     </ScalarVariable>
     <ScalarVariable name="Dx" valueReference="4" description="Flexural rigidity along the span" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m" start="3157022092.689666"/>
+      <Real unit="N.m" min="-10000000000000000" max="10000000000000000" start="3157022092.689666"/>
     </ScalarVariable>
     <ScalarVariable name="Dy" valueReference="5" description="Flexural rigidity across the span" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m" start="349123121.69533557"/>
+      <Real unit="N.m" min="-10000000000000000" max="10000000000000000" start="349123121.69533557"/>
     </ScalarVariable>
     <ScalarVariable name="H" valueReference="6" description="Torsional rigidity H = D1 + 2 Dxy" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m" start="23184486.916466948"/>
+      <Real unit="N.m" min="-10000000000000000" max="10000000000000000" start="23184486.916466948"/>
     </ScalarVariable>
     <ScalarVariable name="D1" valueReference="7" description="Poisson coupling rigidity (chapter V: nu_xy*Dy; default 0, since nu_xy*Dy &gt; H for the T-beam deck)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m" start="0"/>
+      <Real unit="N.m" min="-10000000000000000" max="10000000000000000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="nu_xy" valueReference="8" description="Poisson ratio; not used by the Levy plate (set D1 = nu_xy*Dy for chapter V), shared by both decks" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.2"/>
+      <Real min="-1000000" max="1000000" start="0.2"/>
     </ScalarVariable>
     <ScalarVariable name="zeta" valueReference="9" description="Modal damping ratio of every mode, 0 &lt;= zeta &lt; 1" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0"/>
+      <Real min="-1000000" max="1000000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="modes_m" valueReference="10" description="Half-waves along the span kept, m = 1..modes_m" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="8"/>
+      <Integer min="1" max="500" start="8"/>
     </ScalarVariable>
     <ScalarVariable name="modes_n" valueReference="11" description="Lateral modes kept per m (lowest in frequency, symmetric and antisymmetric together)" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="6"/>
+      <Integer min="1" max="500" start="6"/>
     </ScalarVariable>
     <ScalarVariable name="x_mon" valueReference="12" description="Monitor point along the span (on the deck; default: centre of the default deck)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="17.145"/>
+      <Real unit="m" min="-1000000" max="1000000" start="17.145"/>
     </ScalarVariable>
     <ScalarVariable name="y_mon" valueReference="13" description="Monitor point across the deck from the centre line" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0"/>
+      <Real unit="m" min="-1000000" max="1000000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="allow_negative_twist" valueReference="14" description="Accept D1 &gt; H (negative twisting rigidity Dxy) instead of refusing it" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
@@ -590,34 +590,34 @@
       <Real unit="N.m"/>
     </ScalarVariable>
     <ScalarVariable name="x_sec[1]" valueReference="187" description="Section for the load effects, along the span (negative: unused, outputs 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="-1"/>
+      <Real unit="m" min="-1000000" max="1000000" start="-1"/>
     </ScalarVariable>
     <ScalarVariable name="x_sec[2]" valueReference="188" description="Section for the load effects, along the span (negative: unused, outputs 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="-1"/>
+      <Real unit="m" min="-1000000" max="1000000" start="-1"/>
     </ScalarVariable>
     <ScalarVariable name="x_sec[3]" valueReference="189" description="Section for the load effects, along the span (negative: unused, outputs 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="-1"/>
+      <Real unit="m" min="-1000000" max="1000000" start="-1"/>
     </ScalarVariable>
     <ScalarVariable name="x_sec[4]" valueReference="190" description="Section for the load effects, along the span (negative: unused, outputs 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="-1"/>
+      <Real unit="m" min="-1000000" max="1000000" start="-1"/>
     </ScalarVariable>
     <ScalarVariable name="x_sec[5]" valueReference="191" description="Section for the load effects, along the span (negative: unused, outputs 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="-1"/>
+      <Real unit="m" min="-1000000" max="1000000" start="-1"/>
     </ScalarVariable>
     <ScalarVariable name="y_sec[1]" valueReference="192" description="Point of the section across the deck, for w_sec and a_sec (plate decks)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0"/>
+      <Real unit="m" min="-1000000" max="1000000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="y_sec[2]" valueReference="193" description="Point of the section across the deck, for w_sec and a_sec (plate decks)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0"/>
+      <Real unit="m" min="-1000000" max="1000000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="y_sec[3]" valueReference="194" description="Point of the section across the deck, for w_sec and a_sec (plate decks)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0"/>
+      <Real unit="m" min="-1000000" max="1000000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="y_sec[4]" valueReference="195" description="Point of the section across the deck, for w_sec and a_sec (plate decks)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0"/>
+      <Real unit="m" min="-1000000" max="1000000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="y_sec[5]" valueReference="196" description="Point of the section across the deck, for w_sec and a_sec (plate decks)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0"/>
+      <Real unit="m" min="-1000000" max="1000000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="M_mon" valueReference="197" description="Bending moment of the whole cross-section at the monitor point (sagging +; static solution + dynamic modal part)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="vehicle" guid="{3e5cf0fc-f407-ff8a-72d3-0db62ef1771c}" description="Rigid-body road vehicle with 1 to 5 axles: body bounce, pitch and roll, wheel masses, suspensions and tires that can lift off" version="0.1.0" generationTool="bridge-cosim fmi2-export" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="vehicle" guid="{5690eb3e-a3f8-b69c-555a-6ca6c79cdfb1}" description="Rigid-body road vehicle with 1 to 5 axles: body bounce, pitch and roll, wheel masses, suspensions and tires that can lift off" version="0.1.0" generationTool="bridge-cosim fmi2-export" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="vehicle" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="N">
@@ -38,130 +38,130 @@
   <DefaultExperiment startTime="0" stopTime="2" stepSize="0.001"/>
   <ModelVariables>
     <ScalarVariable name="axles" valueReference="0" description="Number of axles, 1..5 (two wheels each: axle k has wheels 2k-1 left, 2k right)" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="1"/>
+      <Integer min="1" max="5" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="m_body" valueReference="1" description="Body (sprung) mass" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="500"/>
+      <Real unit="kg" min="0" max="1000000000" start="500"/>
     </ScalarVariable>
     <ScalarVariable name="I_pitch" valueReference="2" description="Body pitch inertia about its centre of mass (not read with one axle)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" start="0"/>
+      <Real unit="kg.m2" min="0" max="1000000000000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="I_roll" valueReference="3" description="Body roll inertia about its centre of mass" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" start="281.25"/>
+      <Real unit="kg.m2" min="0" max="1000000000000" start="281.25"/>
     </ScalarVariable>
     <ScalarVariable name="axle_x[1]" valueReference="4" description="Axle position behind the body's centre of mass (negative ahead of it)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0"/>
+      <Real unit="m" min="-1000000" max="1000000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="axle_x[2]" valueReference="5" description="Axle position behind the body's centre of mass (negative ahead of it)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0"/>
+      <Real unit="m" min="-1000000" max="1000000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="axle_x[3]" valueReference="6" description="Axle position behind the body's centre of mass (negative ahead of it)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0"/>
+      <Real unit="m" min="-1000000" max="1000000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="axle_x[4]" valueReference="7" description="Axle position behind the body's centre of mass (negative ahead of it)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0"/>
+      <Real unit="m" min="-1000000" max="1000000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="axle_x[5]" valueReference="8" description="Axle position behind the body's centre of mass (negative ahead of it)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0"/>
+      <Real unit="m" min="-1000000" max="1000000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="track[1]" valueReference="9" description="Wheel gauge of the axle" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="1.5"/>
+      <Real unit="m" min="-1000000" max="1000000" start="1.5"/>
     </ScalarVariable>
     <ScalarVariable name="track[2]" valueReference="10" description="Wheel gauge of the axle" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="1.8"/>
+      <Real unit="m" min="-1000000" max="1000000" start="1.8"/>
     </ScalarVariable>
     <ScalarVariable name="track[3]" valueReference="11" description="Wheel gauge of the axle" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="1.8"/>
+      <Real unit="m" min="-1000000" max="1000000" start="1.8"/>
     </ScalarVariable>
     <ScalarVariable name="track[4]" valueReference="12" description="Wheel gauge of the axle" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="1.8"/>
+      <Real unit="m" min="-1000000" max="1000000" start="1.8"/>
     </ScalarVariable>
     <ScalarVariable name="track[5]" valueReference="13" description="Wheel gauge of the axle" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="1.8"/>
+      <Real unit="m" min="-1000000" max="1000000" start="1.8"/>
     </ScalarVariable>
     <ScalarVariable name="m_axle[1]" valueReference="14" description="Unsprung mass of the axle, half on each wheel; 0: none (suspension and tire in series)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="75"/>
+      <Real unit="kg" min="0" max="1000000000" start="75"/>
     </ScalarVariable>
     <ScalarVariable name="m_axle[2]" valueReference="15" description="Unsprung mass of the axle, half on each wheel; 0: none (suspension and tire in series)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="0"/>
+      <Real unit="kg" min="0" max="1000000000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="m_axle[3]" valueReference="16" description="Unsprung mass of the axle, half on each wheel; 0: none (suspension and tire in series)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="0"/>
+      <Real unit="kg" min="0" max="1000000000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="m_axle[4]" valueReference="17" description="Unsprung mass of the axle, half on each wheel; 0: none (suspension and tire in series)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="0"/>
+      <Real unit="kg" min="0" max="1000000000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="m_axle[5]" valueReference="18" description="Unsprung mass of the axle, half on each wheel; 0: none (suspension and tire in series)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="0"/>
+      <Real unit="kg" min="0" max="1000000000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="k_susp[1]" valueReference="19" description="Suspension stiffness per wheel" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" start="15825"/>
+      <Real unit="N/m" min="0" max="10000000000000" start="15825"/>
     </ScalarVariable>
     <ScalarVariable name="k_susp[2]" valueReference="20" description="Suspension stiffness per wheel" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" start="0"/>
+      <Real unit="N/m" min="0" max="10000000000000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="k_susp[3]" valueReference="21" description="Suspension stiffness per wheel" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" start="0"/>
+      <Real unit="N/m" min="0" max="10000000000000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="k_susp[4]" valueReference="22" description="Suspension stiffness per wheel" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" start="0"/>
+      <Real unit="N/m" min="0" max="10000000000000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="k_susp[5]" valueReference="23" description="Suspension stiffness per wheel" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" start="0"/>
+      <Real unit="N/m" min="0" max="10000000000000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="c_susp[1]" valueReference="24" description="Suspension damping per wheel" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" start="1500"/>
+      <Real unit="N.s/m" min="0" max="1000000000000" start="1500"/>
     </ScalarVariable>
     <ScalarVariable name="c_susp[2]" valueReference="25" description="Suspension damping per wheel" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" start="0"/>
+      <Real unit="N.s/m" min="0" max="1000000000000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="c_susp[3]" valueReference="26" description="Suspension damping per wheel" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" start="0"/>
+      <Real unit="N.s/m" min="0" max="1000000000000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="c_susp[4]" valueReference="27" description="Suspension damping per wheel" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" start="0"/>
+      <Real unit="N.s/m" min="0" max="1000000000000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="c_susp[5]" valueReference="28" description="Suspension damping per wheel" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" start="0"/>
+      <Real unit="N.s/m" min="0" max="1000000000000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="k_tire[1]" valueReference="29" description="Tire stiffness per wheel; with m_axle = 0, 0 means no tire (suspension on the contact point)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" start="163250"/>
+      <Real unit="N/m" min="0" max="10000000000000" start="163250"/>
     </ScalarVariable>
     <ScalarVariable name="k_tire[2]" valueReference="30" description="Tire stiffness per wheel; with m_axle = 0, 0 means no tire (suspension on the contact point)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" start="0"/>
+      <Real unit="N/m" min="0" max="10000000000000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="k_tire[3]" valueReference="31" description="Tire stiffness per wheel; with m_axle = 0, 0 means no tire (suspension on the contact point)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" start="0"/>
+      <Real unit="N/m" min="0" max="10000000000000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="k_tire[4]" valueReference="32" description="Tire stiffness per wheel; with m_axle = 0, 0 means no tire (suspension on the contact point)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" start="0"/>
+      <Real unit="N/m" min="0" max="10000000000000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="k_tire[5]" valueReference="33" description="Tire stiffness per wheel; with m_axle = 0, 0 means no tire (suspension on the contact point)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" start="0"/>
+      <Real unit="N/m" min="0" max="10000000000000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="c_tire[1]" valueReference="34" description="Tire damping per wheel" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" start="0"/>
+      <Real unit="N.s/m" min="0" max="1000000000000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="c_tire[2]" valueReference="35" description="Tire damping per wheel" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" start="0"/>
+      <Real unit="N.s/m" min="0" max="1000000000000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="c_tire[3]" valueReference="36" description="Tire damping per wheel" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" start="0"/>
+      <Real unit="N.s/m" min="0" max="1000000000000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="c_tire[4]" valueReference="37" description="Tire damping per wheel" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" start="0"/>
+      <Real unit="N.s/m" min="0" max="1000000000000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="c_tire[5]" valueReference="38" description="Tire damping per wheel" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" start="0"/>
+      <Real unit="N.s/m" min="0" max="1000000000000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="speed" valueReference="39" description="Forward speed" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" start="22.22222222222222"/>
+      <Real unit="m/s" min="-10000" max="10000" start="22.22222222222222"/>
     </ScalarVariable>
     <ScalarVariable name="x0" valueReference="40" description="Position of axle 1 at t = 0" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0"/>
+      <Real unit="m" min="-1000000" max="1000000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="y0" valueReference="41" description="Lateral offset of the vehicle's centre line (left +)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0"/>
+      <Real unit="m" min="-1000000" max="1000000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="z_road[1]" valueReference="42" description="Road elevation under the wheel (up)" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
@@ -386,22 +386,22 @@
       <Real unit="m/s2"/>
     </ScalarVariable>
     <ScalarVariable name="group[1]" valueReference="116" description="Load-equalizing group of the axle, 0..5: consecutive axles with the same nonzero number share their load through equalizers on each side (a tandem or tridem); 0 = on its own suspension" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="0"/>
+      <Integer min="0" max="5" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="group[2]" valueReference="117" description="Load-equalizing group of the axle, 0..5: consecutive axles with the same nonzero number share their load through equalizers on each side (a tandem or tridem); 0 = on its own suspension" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="0"/>
+      <Integer min="0" max="5" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="group[3]" valueReference="118" description="Load-equalizing group of the axle, 0..5: consecutive axles with the same nonzero number share their load through equalizers on each side (a tandem or tridem); 0 = on its own suspension" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="0"/>
+      <Integer min="0" max="5" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="group[4]" valueReference="119" description="Load-equalizing group of the axle, 0..5: consecutive axles with the same nonzero number share their load through equalizers on each side (a tandem or tridem); 0 = on its own suspension" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="0"/>
+      <Integer min="0" max="5" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="group[5]" valueReference="120" description="Load-equalizing group of the axle, 0..5: consecutive axles with the same nonzero number share their load through equalizers on each side (a tandem or tridem); 0 = on its own suspension" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="0"/>
+      <Integer min="0" max="5" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="m_equalizer" valueReference="121" description="Inertia of each equalizer reduced to its suspension mounts, I/l^2 (read only when an axle group exists)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="30"/>
+      <Real unit="kg" min="0" max="1000000000" start="30"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="bridge_beam" instantiationToken="{7983e39e-2002-eb7d-ecad-572765efbb53}" description="Euler-Bernoulli beam of 1 to 3 spans (simply supported ends, continuous over interior supports) by its exact modes under up to forty moving loads (y ignored), exact modal stepping" version="0.1.0" generationTool="bridge-cosim fmi3-export" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="bridge_beam" instantiationToken="{92994f90-5c84-dc8b-067b-89a19b10327c}" description="Euler-Bernoulli beam of 1 to 3 spans (simply supported ends, continuous over interior supports) by its exact modes under up to forty moving loads (y ignored), exact modal stepping" version="0.1.0" generationTool="bridge-cosim fmi3-export" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="bridge_beam" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
     <Unit name="Hz">
@@ -34,15 +34,15 @@
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="1" stepSize="0.001"/>
   <ModelVariables>
-    <Float64 name="L" valueReference="0" description="Span (supports at x = 0 and x = L)" causality="parameter" variability="fixed" initial="exact" unit="m" start="25"/>
-    <Float64 name="EI" valueReference="1" description="Bending rigidity" causality="parameter" variability="fixed" initial="exact" unit="N.m2" start="85347000000"/>
-    <Float64 name="m" valueReference="2" description="Mass per length" causality="parameter" variability="fixed" initial="exact" unit="kg/m" start="2303"/>
-    <Float64 name="zeta" valueReference="3" description="Modal damping ratio of every mode, in [0, 1)" causality="parameter" variability="fixed" initial="exact" start="0"/>
-    <Int32 name="modes" valueReference="4" description="Number of modes kept (sin(n pi x / L), n = 1..modes)" causality="parameter" variability="fixed" initial="exact" start="10"/>
-    <Float64 name="x_mon" valueReference="5" description="Monitor point along the beam (negative: midspan of the first span, L/2)" causality="parameter" variability="fixed" initial="exact" unit="m" start="-1"/>
-    <Int32 name="spans" valueReference="6" description="Number of spans, 1 to 3 (continuous over interior supports at L and L + L2)" causality="parameter" variability="fixed" initial="exact" start="1"/>
-    <Float64 name="L2" valueReference="7" description="Length of the second span (spans &gt;= 2)" causality="parameter" variability="fixed" initial="exact" unit="m" start="25"/>
-    <Float64 name="L3" valueReference="8" description="Length of the third span (spans = 3)" causality="parameter" variability="fixed" initial="exact" unit="m" start="25"/>
+    <Float64 name="L" valueReference="0" description="Span (supports at x = 0 and x = L)" causality="parameter" variability="fixed" initial="exact" unit="m" min="-1000000" max="1000000" start="25"/>
+    <Float64 name="EI" valueReference="1" description="Bending rigidity" causality="parameter" variability="fixed" initial="exact" unit="N.m2" min="0" max="1000000000000000000" start="85347000000"/>
+    <Float64 name="m" valueReference="2" description="Mass per length" causality="parameter" variability="fixed" initial="exact" unit="kg/m" min="0" max="1000000000" start="2303"/>
+    <Float64 name="zeta" valueReference="3" description="Modal damping ratio of every mode, in [0, 1)" causality="parameter" variability="fixed" initial="exact" min="-1000000" max="1000000" start="0"/>
+    <Int32 name="modes" valueReference="4" description="Number of modes kept (sin(n pi x / L), n = 1..modes)" causality="parameter" variability="fixed" initial="exact" min="1" max="1000" start="10"/>
+    <Float64 name="x_mon" valueReference="5" description="Monitor point along the beam (negative: midspan of the first span, L/2)" causality="parameter" variability="fixed" initial="exact" unit="m" min="-1000000" max="1000000" start="-1"/>
+    <Int32 name="spans" valueReference="6" description="Number of spans, 1 to 3 (continuous over interior supports at L and L + L2)" causality="parameter" variability="fixed" initial="exact" min="1" max="3" start="1"/>
+    <Float64 name="L2" valueReference="7" description="Length of the second span (spans &gt;= 2)" causality="parameter" variability="fixed" initial="exact" unit="m" min="-1000000" max="1000000" start="25"/>
+    <Float64 name="L3" valueReference="8" description="Length of the third span (spans = 3)" causality="parameter" variability="fixed" initial="exact" unit="m" min="-1000000" max="1000000" start="25"/>
     <Float64 name="F[1]" valueReference="9" description="Load (down), held over the communication step; 0 when unconnected" causality="input" variability="continuous" unit="N" start="0"/>
     <Float64 name="F[2]" valueReference="10" description="Load (down), held over the communication step; 0 when unconnected" causality="input" variability="continuous" unit="N" start="0"/>
     <Float64 name="F[3]" valueReference="11" description="Load (down), held over the communication step; 0 when unconnected" causality="input" variability="continuous" unit="N" start="0"/>
@@ -214,16 +214,16 @@
     <Float64 name="f[8]" valueReference="177" description="Natural frequencies beta^2 sqrt(EI/m) / (2 pi) of the modes kept (one span: beta = n pi / L); 0 beyond them" causality="calculatedParameter" variability="fixed" initial="calculated" unit="Hz"/>
     <Float64 name="f[9]" valueReference="178" description="Natural frequencies beta^2 sqrt(EI/m) / (2 pi) of the modes kept (one span: beta = n pi / L); 0 beyond them" causality="calculatedParameter" variability="fixed" initial="calculated" unit="Hz"/>
     <Float64 name="f[10]" valueReference="179" description="Natural frequencies beta^2 sqrt(EI/m) / (2 pi) of the modes kept (one span: beta = n pi / L); 0 beyond them" causality="calculatedParameter" variability="fixed" initial="calculated" unit="Hz"/>
-    <Float64 name="x_sec[1]" valueReference="180" description="Section for the load effects, along the span (negative: unused, outputs 0)" causality="parameter" variability="fixed" initial="exact" unit="m" start="-1"/>
-    <Float64 name="x_sec[2]" valueReference="181" description="Section for the load effects, along the span (negative: unused, outputs 0)" causality="parameter" variability="fixed" initial="exact" unit="m" start="-1"/>
-    <Float64 name="x_sec[3]" valueReference="182" description="Section for the load effects, along the span (negative: unused, outputs 0)" causality="parameter" variability="fixed" initial="exact" unit="m" start="-1"/>
-    <Float64 name="x_sec[4]" valueReference="183" description="Section for the load effects, along the span (negative: unused, outputs 0)" causality="parameter" variability="fixed" initial="exact" unit="m" start="-1"/>
-    <Float64 name="x_sec[5]" valueReference="184" description="Section for the load effects, along the span (negative: unused, outputs 0)" causality="parameter" variability="fixed" initial="exact" unit="m" start="-1"/>
-    <Float64 name="y_sec[1]" valueReference="185" description="Point of the section across the deck, for w_sec and a_sec (plate decks)" causality="parameter" variability="fixed" initial="exact" unit="m" start="0"/>
-    <Float64 name="y_sec[2]" valueReference="186" description="Point of the section across the deck, for w_sec and a_sec (plate decks)" causality="parameter" variability="fixed" initial="exact" unit="m" start="0"/>
-    <Float64 name="y_sec[3]" valueReference="187" description="Point of the section across the deck, for w_sec and a_sec (plate decks)" causality="parameter" variability="fixed" initial="exact" unit="m" start="0"/>
-    <Float64 name="y_sec[4]" valueReference="188" description="Point of the section across the deck, for w_sec and a_sec (plate decks)" causality="parameter" variability="fixed" initial="exact" unit="m" start="0"/>
-    <Float64 name="y_sec[5]" valueReference="189" description="Point of the section across the deck, for w_sec and a_sec (plate decks)" causality="parameter" variability="fixed" initial="exact" unit="m" start="0"/>
+    <Float64 name="x_sec[1]" valueReference="180" description="Section for the load effects, along the span (negative: unused, outputs 0)" causality="parameter" variability="fixed" initial="exact" unit="m" min="-1000000" max="1000000" start="-1"/>
+    <Float64 name="x_sec[2]" valueReference="181" description="Section for the load effects, along the span (negative: unused, outputs 0)" causality="parameter" variability="fixed" initial="exact" unit="m" min="-1000000" max="1000000" start="-1"/>
+    <Float64 name="x_sec[3]" valueReference="182" description="Section for the load effects, along the span (negative: unused, outputs 0)" causality="parameter" variability="fixed" initial="exact" unit="m" min="-1000000" max="1000000" start="-1"/>
+    <Float64 name="x_sec[4]" valueReference="183" description="Section for the load effects, along the span (negative: unused, outputs 0)" causality="parameter" variability="fixed" initial="exact" unit="m" min="-1000000" max="1000000" start="-1"/>
+    <Float64 name="x_sec[5]" valueReference="184" description="Section for the load effects, along the span (negative: unused, outputs 0)" causality="parameter" variability="fixed" initial="exact" unit="m" min="-1000000" max="1000000" start="-1"/>
+    <Float64 name="y_sec[1]" valueReference="185" description="Point of the section across the deck, for w_sec and a_sec (plate decks)" causality="parameter" variability="fixed" initial="exact" unit="m" min="-1000000" max="1000000" start="0"/>
+    <Float64 name="y_sec[2]" valueReference="186" description="Point of the section across the deck, for w_sec and a_sec (plate decks)" causality="parameter" variability="fixed" initial="exact" unit="m" min="-1000000" max="1000000" start="0"/>
+    <Float64 name="y_sec[3]" valueReference="187" description="Point of the section across the deck, for w_sec and a_sec (plate decks)" causality="parameter" variability="fixed" initial="exact" unit="m" min="-1000000" max="1000000" start="0"/>
+    <Float64 name="y_sec[4]" valueReference="188" description="Point of the section across the deck, for w_sec and a_sec (plate decks)" causality="parameter" variability="fixed" initial="exact" unit="m" min="-1000000" max="1000000" start="0"/>
+    <Float64 name="y_sec[5]" valueReference="189" description="Point of the section across the deck, for w_sec and a_sec (plate decks)" causality="parameter" variability="fixed" initial="exact" unit="m" min="-1000000" max="1000000" start="0"/>
     <Float64 name="M_mon" valueReference="190" description="Bending moment of the whole cross-section at the monitor point (sagging +; static solution + dynamic modal part)" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
     <Float64 name="V_mon" valueReference="191" description="Shear force of the whole cross-section at the monitor point (dM/dx, just left of it)" causality="output" variability="continuous" initial="calculated" unit="N"/>
     <Float64 name="a_mon" valueReference="192" description="Vertical acceleration at the monitor point (down)" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>

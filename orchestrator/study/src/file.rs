@@ -542,7 +542,9 @@ mod tests {
 
     #[test]
     fn a_study_file_is_a_regular_file_of_bounded_size() {
-        let error = load(Some(Path::new("/dev/zero")), &[]).unwrap_err().to_string();
+        let error = load(Some(Path::new("/dev/zero")), &[])
+            .unwrap_err()
+            .to_string();
         assert!(error.contains("not a regular file"), "{error}");
         let dir = tempfile::tempdir().unwrap();
         let big = dir.path().join("big.toml");

@@ -7,8 +7,8 @@ use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::path::Path;
 
 use abi_harness::mutate::{Mutator, cases};
-use bridge_study::record::{self, MANIFEST};
 use bridge_study::file;
+use bridge_study::record::{self, MANIFEST};
 
 fn no_panic(what: &str, case: usize, input: &[u8], check: impl FnOnce()) {
     if catch_unwind(AssertUnwindSafe(check)).is_err() {

@@ -159,6 +159,9 @@ pub struct VehicleUnit {
 /// The vehicle of every case.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(tag = "kind", rename_all = "lowercase")]
+// Read once per study and cloned a handful of times: a box would only make the schema's
+// serde and the registry's matches noisier (the axle groups made the unit's table larger).
+#[allow(clippy::large_enum_variant)]
 pub enum Vehicle {
     /// `truck_hs20`: the dissertation's HS20-44 tractor–semitrailer.
     Hs20(Hs20),

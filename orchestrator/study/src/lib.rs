@@ -4,7 +4,7 @@
 //! The co-simulation master (the `orchestrator` crate) knows nothing about trucks or
 //! bridges; this crate sits on top of it and holds that knowledge for the dissertation's
 //! chapter VII study: the configuration, which is the study file's schema ([`config`], read
-//! by [`file`]), the bridges and vehicles as data behind one registry each ([`bridges`],
+//! by [`mod@file`]), the bridges and vehicles as data behind one registry each ([`bridges`],
 //! [`vehicles`]), the cases and their wiring as plain data ([`plan`]), the [`runner`] that
 //! turns them into SSP systems and runs them on the master with the study's [`recorder`],
 //! the true static reference deflection on any modal deck ([`static_reference`]), the AASHTO

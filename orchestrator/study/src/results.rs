@@ -53,7 +53,7 @@ pub struct SideStudy {
 }
 
 /// The tire-damping side study: the first realization at the resonant speeds, run again with
-/// other tire damping ([`StudyConfig::tire_damping_counterpart`]).
+/// other tire damping ([`Vehicle::tire_damping_counterpart`](crate::Vehicle::tire_damping_counterpart)).
 #[derive(Debug, Clone, PartialEq)]
 pub struct TireDampingStudy {
     /// The study's own tire damping, in words.

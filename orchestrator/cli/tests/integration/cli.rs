@@ -671,11 +671,12 @@ fn the_file_size_limit_gives_whole_rows_and_the_marker_not_a_kill() {
     let dir = tempfile::tempdir().unwrap();
     let system = write_system(dir.path());
     let out = dir.path().join("out.csv");
-    // `ulimit -f 256`: 128 KiB, reached after a few thousand rows; SIGXFSZ at its default
-    // disposition would kill cosim with no marker and leave its `.partial` file behind.
+    // `ulimit -f 4096`: 2 MiB, room for the unpacked FMU's library (about 0.7 MB), reached
+    // by the CSV after some ten thousand rows; SIGXFSZ at its default disposition would
+    // kill cosim with no marker and leave its `.partial` file behind.
     let output = Command::new("bash")
         .arg("-c")
-        .arg("ulimit -f 256 && exec \"$@\"")
+        .arg("ulimit -f 4096 && exec \"$@\"")
         .arg("cosim")
         .arg(env!("CARGO_BIN_EXE_cosim"))
         .args([

@@ -26,7 +26,10 @@ def test_wu_crossing_reproduces_the_rust_model(unit):
     assert result["w[1]"][0] == 0.0
     off = table["x[1]"][:-1] > parameters["a"]
     assert np.all(result["w[1]"][1:][off] == 0.0) and np.any(off)
-    assert np.all(result["w[1]"][1:][~off][1:] > 0.0)
+    # Positive under the load while on the deck; at the exit edge the FE deck's deflection is
+    # zero to round-off (-1.8e-20 m seen), so the bound is relative to the peak.
+    under = result["w[1]"][1:][~off][1:]
+    assert np.all(under > -1e-12 * np.max(under))
 
 
 def test_fe_plate_and_levy_plate_agree_on_wu_case():

@@ -76,7 +76,11 @@ def test_road_refuses_bad_parameters_at_initialization(name, value, needle):
     with pytest.raises(FMICallException):
         fmpy.simulate_fmu(fmu_path("road"), stop_time=0.1, output_interval=0.01,
                           start_values={name: value}, logger=logger)
-    assert any("fmi2ExitInitializationMode" in m and needle in m for m in messages), messages
+    # Refused where it is first known to be wrong: at fmi2SetReal/Integer when outside the
+    # range the description declares (min/max), else when the unit is built.
+    assert any(("fmi2ExitInitializationMode" in m and needle in m)
+               or (f"{name} = " in m and "outside its declared range" in m)
+               for m in messages), messages
 
 
 def test_road_refuses_a_wheel_off_the_profile():

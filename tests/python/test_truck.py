@@ -116,4 +116,8 @@ def test_truck_refuses_bad_parameters_at_initialization(name, value):
     with pytest.raises(FMICallException):
         fmpy.simulate_fmu(fmu_path("truck_hs20"), stop_time=0.01, output_interval=STEP,
                           start_values={name: value}, logger=logger)
-    assert any("fmi2ExitInitializationMode" in m and f"`{name}`" in m for m in messages), messages
+    # Refused at fmi2SetReal when outside the declared range (min/max in the description),
+    # else when the truck is built.
+    assert any(("fmi2ExitInitializationMode" in m and f"`{name}`" in m)
+               or (f"{name} = " in m and "outside its declared range" in m)
+               for m in messages), messages

@@ -1,4 +1,4 @@
-//! The coupling benchmark of the README ("Strong coupling"): every coupling algorithm of
+//! The coupling benchmark of docs/coupling.md: every coupling algorithm of
 //! `cosim` on the standard two-way crossing (road, truck_hs20 at 20 m/s, bridge_plate with
 //! ζ = 0.02, 2 s), with and without input derivatives, at h = 0.5, 1, 2, 5, 10 ms, against the
 //! monolithic reference (`cross_checks::monolithic`, RK4 at 0.05 ms); then the light deck

@@ -11,7 +11,7 @@
 //! and the road give the contact elevations, the vehicle's tire forces on them (direct
 //! feedthrough) load the deck, and both advance one step with their inputs held.
 //! `cargo test --release -p cross-checks --test integration hs20 -- --nocapture` prints the
-//! table the README quotes.
+//! table docs/vbi.md quotes.
 
 use bridge_plate_model::{Plate, PlateParams};
 use deck_model::{MovingLoadSolver, PointLoad};
@@ -225,7 +225,7 @@ fn print(title: &str, t: &[[Outcome; 3]; 3]) {
     }
 }
 
-/// What articulation and friction change, measured (the README's table):
+/// What articulation and friction change, measured (the table of docs/vbi.md):
 /// - **Statics.** The rigid preset's axle loads are 7.0/33.9/31.0 kips instead of the
 ///   truck's 8/32/32: three axles on one body are statically indeterminate, so the springs
 ///   share the load by their rates.

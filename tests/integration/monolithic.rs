@@ -15,7 +15,7 @@ fn monolithic_reference_converges() {
     let (a, b) = (coarse.peak_on_grid(0.5e-3), fine.peak_on_grid(0.5e-3));
     println!("peak w_mon {a:.9e} (dt 0.1 ms), {b:.9e} (dt 0.05 ms)");
     assert!((a - b).abs() < 1e-5 * b, "{a} vs {b}");
-    // A truck on a deck: 8–9 mm at midspan (the README's crossing).
+    // A truck on a deck: 8–9 mm at midspan (the crossing of docs/coupling.md).
     assert!((8e-3..10e-3).contains(&b), "{b}");
     let scale = fine.f_tire.iter().flatten().fold(0.0f64, |m, &f| m.max(f));
     let worst = coarse
@@ -65,7 +65,7 @@ fn explicit_jacobi_converges_to_the_monolithic_reference() {
     );
 }
 
-/// What the coupling benchmark (`examples/coupling_benchmark.rs`, the README's tables) found,
+/// What the coupling benchmark (`examples/coupling_benchmark.rs`, the tables of docs/coupling.md) found,
 /// pinned with margins: input derivatives make the iterative coupling and Gauss–Seidel second
 /// order in the tire-force history (measured 2.4 and 1.7 between 2 and 5 ms; the road's kinks
 /// every 6.25 ms keep them from a clean 2), the iterative coupling with input derivatives

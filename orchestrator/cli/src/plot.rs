@@ -38,6 +38,30 @@ pub(crate) struct Args {
     /// One panel per variable instead of all in one plot.
     #[arg(long)]
     panels: bool,
+    /// Largest CSV read (B, KiB, MiB, GiB): the file is streamed, but a device or a file
+    /// beyond this is refused before any of it is read.
+    #[arg(long, value_name = "SIZE", default_value = "8GiB")]
+    max_csv_size: orchestrator::fmu::ByteSize,
+}
+
+/// Refuse what is not a regular file of at most `cap` (`/dev/zero` would be read forever).
+fn check_csv(path: &Path, cap: orchestrator::fmu::ByteSize) -> Result<()> {
+    let meta = std::fs::metadata(path).with_context(|| format!("reading {}", path.display()))?;
+    if !meta.is_file() {
+        return Err(anyhow::anyhow!(
+            "{} is not a regular file (a device, a FIFO or a folder is not read)",
+            path.display()
+        )
+        .context(InvalidInput));
+    }
+    if meta.len() > cap.0 {
+        return Err(anyhow::anyhow!(
+            "{} is larger than the limit of {cap} (raise with --max-csv-size)",
+            path.display()
+        )
+        .context(InvalidInput));
+    }
+    Ok(())
 }
 
 pub(crate) fn main(args: Args) -> Result<ExitCode> {
@@ -55,6 +79,7 @@ pub(crate) fn main(args: Args) -> Result<ExitCode> {
         )
         .context(InvalidInput));
     }
+    check_csv(&args.csv, args.max_csv_size)?;
     let mut reader = csv::ReaderBuilder::new()
         .comment(Some(b'#'))
         .from_path(&args.csv)

@@ -293,3 +293,44 @@ fn plot_writes_an_svg_of_the_chosen_columns_against_time() {
     assert_eq!(output.status.code(), Some(2));
     assert!(stderr(&output).contains("only SVG"), "{}", stderr(&output));
 }
+
+#[test]
+fn plot_reads_only_a_regular_csv_of_bounded_size() {
+    let dir = tempfile::tempdir().unwrap();
+    let csv = dir.path().join("results.csv");
+    let output = run(&[&faulty(), "--stop", "0.5"], &csv);
+    assert!(output.status.success(), "{}", stderr(&output));
+    let out = dir.path().join("p.svg");
+    let plot = |file: &Path, extra: &[&str]| {
+        cosim()
+            .arg("plot")
+            .arg(file)
+            .arg("faulty.y")
+            .arg("--out")
+            .arg(&out)
+            .args(extra)
+            .output()
+            .unwrap()
+    };
+    // A device is refused before it is read (it would never end).
+    let output = plot(Path::new("/dev/zero"), &[]);
+    assert_eq!(output.status.code(), Some(2), "{}", stderr(&output));
+    assert!(
+        stderr(&output).contains("not a regular file"),
+        "{}",
+        stderr(&output)
+    );
+    // A file beyond the limit names the option that raises it.
+    let output = plot(&csv, &["--max-csv-size", "16"]);
+    assert_eq!(output.status.code(), Some(2), "{}", stderr(&output));
+    assert!(
+        stderr(&output).contains("--max-csv-size"),
+        "{}",
+        stderr(&output)
+    );
+    assert!(!out.exists(), "nothing written");
+    // Within it, the plot is written.
+    let output = plot(&csv, &[]);
+    assert!(output.status.success(), "{}", stderr(&output));
+    assert!(out.exists());
+}

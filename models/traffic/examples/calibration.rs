@@ -2,20 +2,10 @@
 //! the published statistics they are drawn from: docs/traffic.md quotes this output.
 //! Run: `cargo run --release -p traffic-model --example calibration`.
 
-use traffic::calibration::{fraction_below, largest_difference, moments, report};
-use traffic::{Generator, TrafficModel, generate};
+use traffic::calibration::{auxerre_sample, fraction_below, largest_difference, moments};
 
 fn main() {
-    let model = TrafficModel::auxerre();
-    let days = 20.0;
-    let vehicles = generate(&Generator {
-        model: model.clone(),
-        seed: 2026,
-        days,
-        no_overlap: 30.0,
-    })
-    .expect("the built-in model generates");
-    for lane in report(&model, &vehicles, days) {
+    for lane in auxerre_sample().expect("the built-in model generates") {
         println!("\n### Lane {}\n", lane.lane);
         println!(
             "trucks/day: generated {:.0}, model {:.0}\n",

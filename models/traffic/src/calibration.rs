@@ -102,6 +102,21 @@ pub struct LaneReport {
     pub headways: Vec<f64>,
 }
 
+/// The calibration sample docs/traffic.md quotes and the calibration test checks: 20 days of
+/// the built-in Auxerre traffic (seed 2026, trucks of a lane 30 m apart), every lane against
+/// the model.
+pub fn auxerre_sample() -> Result<Vec<LaneReport>, crate::TrafficError> {
+    let model = crate::TrafficModel::auxerre();
+    let days = 20.0;
+    let vehicles = crate::generate(&crate::Generator {
+        model: model.clone(),
+        seed: 2026,
+        days,
+        no_overlap: 30.0,
+    })?;
+    Ok(report(&model, &vehicles, days))
+}
+
 /// Every lane of `vehicles` (generated from `model` over `days`) against the model.
 pub fn report(model: &crate::TrafficModel, vehicles: &[Vehicle], days: f64) -> Vec<LaneReport> {
     model

@@ -2,7 +2,7 @@
 //! static path, superposition, the influence path against the direct one, and the generated
 //! traffic against the published statistics it was drawn from.
 
-use traffic::calibration::{fraction_below, headways, largest_difference, moments, report};
+use traffic::calibration::{auxerre_sample, fraction_below, headways, largest_difference, moments};
 use traffic::events::{Event, events};
 use traffic::influence::{InfluenceLines, LaneLine, ModalStatics};
 use traffic::static_effects::{Direct, Peak, all_peaks, event_peaks};
@@ -221,16 +221,7 @@ fn a_seed_reproduces_the_traffic() {
 /// the 5-axle class within 0.5 %, the daily flow within 1 %.
 #[test]
 fn generated_traffic_matches_the_published_statistics() {
-    let model = TrafficModel::auxerre();
-    let days = 20.0;
-    let vehicles = generate(&Generator {
-        model: model.clone(),
-        seed: 2026,
-        days,
-        no_overlap: L,
-    })
-    .unwrap();
-    for lane in report(&model, &vehicles, days) {
+    for lane in auxerre_sample().unwrap() {
         let n = lane.lane;
         assert!(
             (lane.per_day / lane.model_per_day - 1.0).abs() < 0.01,

@@ -1,14 +1,22 @@
 //! The `cosim` binary: exit codes, the results file, and `inspect`.
 
 use std::path::Path;
-use std::process::Command;
+use std::process::{Command, Output};
 
 use orchestrator::ssp::{self, ParameterStyle, System};
 
-use crate::support::{packaged_fmu, target_dir};
+use crate::support::{cosim, exited, packaged_fmu, succeeded, target_dir};
 
-fn cosim() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_cosim"))
+/// `cosim run SYSTEM ARGS --out OUT`, whatever its outcome.
+fn run(system: &Path, args: &[&str], out: &Path) -> Output {
+    cosim()
+        .arg("run")
+        .arg(system)
+        .args(args)
+        .arg("--out")
+        .arg(out)
+        .output()
+        .unwrap()
 }
 
 /// The oscillator of the master tests as an .ssp file, with an unconnected declared output.
@@ -52,23 +60,7 @@ fn a_bare_ssd_beside_a_shared_resources_folder_runs_as_its_archive_does() {
     ssp::write_ssd(&system, &second, "resources").unwrap();
     let run = |ssp: &Path, name: &str| {
         let out = dir.path().join(name);
-        let done = cosim()
-            .args([
-                "run",
-                ssp.to_str().unwrap(),
-                "--step",
-                "0.01",
-                "--no-progress",
-                "--out",
-            ])
-            .arg(&out)
-            .output()
-            .unwrap();
-        assert!(
-            done.status.success(),
-            "{}",
-            String::from_utf8_lossy(&done.stderr)
-        );
+        succeeded(&run(ssp, &["--step", "0.01", "--no-progress"], &out));
         std::fs::read_to_string(out).unwrap()
     };
     assert_eq!(run(&first, "a.csv"), run(&archive, "archive.csv"));
@@ -82,16 +74,7 @@ fn run_writes_every_declared_output_and_exits_zero() {
     let dir = tempfile::tempdir().unwrap();
     let system = write_system(dir.path());
     let out = dir.path().join("out.csv");
-    let output = cosim()
-        .args(["run", system.to_str().unwrap(), "--step", "0.01", "--out"])
-        .arg(&out)
-        .output()
-        .unwrap();
-    assert!(
-        output.status.success(),
-        "{}",
-        String::from_utf8_lossy(&output.stderr)
-    );
+    succeeded(&run(&system, &["--step", "0.01"], &out));
     let csv = std::fs::read_to_string(&out).unwrap();
     let lines: Vec<&str> = csv.lines().collect();
     assert_eq!(lines[0], "time,p.y,q.y,q.x");
@@ -105,21 +88,10 @@ fn a_failed_run_exits_one_with_partial_marked_results() {
     let dir = tempfile::tempdir().unwrap();
     let system = write_system(dir.path());
     let out = dir.path().join("out.csv");
-    let output = cosim()
-        .args([
-            "run",
-            system.to_str().unwrap(),
-            "--step",
-            "0.1",
-            "--set",
-            "p.fail_at=0.55",
-        ])
-        .arg("--out")
-        .arg(&out)
-        .output()
-        .unwrap();
-    assert_eq!(output.status.code(), Some(1));
-    let stderr = String::from_utf8_lossy(&output.stderr);
+    let stderr = exited(
+        &run(&system, &["--step", "0.1", "--set", "p.fail_at=0.55"], &out),
+        1,
+    );
     assert!(
         stderr.contains("error: ") && stderr.contains("at t = 0.5"),
         "{stderr}"
@@ -148,23 +120,10 @@ fn bad_input_exits_three_with_the_reason() {
             "no component named \"r\"",
         ),
     ] {
-        let output = cosim()
-            .args(["run", system.to_str().unwrap()])
-            .args(&extra)
-            .arg("--out")
-            .arg(&out)
-            .output()
-            .unwrap();
-        assert_eq!(output.status.code(), Some(3), "{extra:?}");
-        let stderr = String::from_utf8_lossy(&output.stderr);
+        let stderr = exited(&run(&system, &extra, &out), 3);
         assert!(stderr.contains(message), "{extra:?}: {stderr}");
     }
-    let output = cosim()
-        .args(["run", "nowhere.ssp", "--out"])
-        .arg(&out)
-        .output()
-        .unwrap();
-    assert_eq!(output.status.code(), Some(3));
+    exited(&run(Path::new("nowhere.ssp"), &[], &out), 3);
     let output = cosim().args(["run", "--bogus"]).output().unwrap();
     assert_eq!(output.status.code(), Some(2), "clap usage errors");
 }
@@ -257,52 +216,25 @@ fn integer_and_boolean_settings_reach_the_fmu() {
     system.declare(0, "z[1]", "test").unwrap();
     let path = dir.path().join("road.ssp");
     ssp::write_ssp(&system, &path, ParameterStyle::Inline).unwrap();
-    let run = |extra: &[&str]| {
-        let out = dir.path().join("road.csv");
-        let output = cosim()
-            .args([
-                "run",
-                path.to_str().unwrap(),
-                "--stop",
-                "0.01",
-                "--step",
-                "0.01",
-            ])
-            .args(["--set", "road.x[1]=3.7"])
-            .args(extra)
-            .arg("--out")
-            .arg(&out)
-            .output()
-            .unwrap();
-        assert!(
-            output.status.success(),
-            "{}",
-            String::from_utf8_lossy(&output.stderr)
-        );
+    let out = dir.path().join("road.csv");
+    let short = |extra: &[&str]| {
+        let common = ["--stop", "0.01", "--step", "0.01", "--set", "road.x[1]=3.7"];
+        run(&path, &[&common[..], extra].concat(), &out)
+    };
+    let profile = |extra: &[&str]| {
+        succeeded(&short(extra));
         std::fs::read_to_string(&out).unwrap()
     };
-    let base = run(&[]);
-    assert_ne!(base, run(&["--set", "road.seed=11"]), "Integer parameter");
+    let base = profile(&[]);
     assert_ne!(
         base,
-        run(&["--set", "road.detrend=true"]),
-        "Boolean parameter"
+        profile(&["--set", "road.seed=11"]),
+        "Integer parameter"
     );
-    let output = cosim()
-        .args([
-            "run",
-            path.to_str().unwrap(),
-            "--stop",
-            "0.01",
-            "--step",
-            "0.01",
-        ])
-        .args(["--set", "road.detrend=maybe", "--out"])
-        .arg(dir.path().join("x.csv"))
-        .output()
-        .unwrap();
-    assert_eq!(output.status.code(), Some(3));
-    assert!(String::from_utf8_lossy(&output.stderr).contains("not a Boolean"));
+    let boolean = profile(&["--set", "road.detrend=true"]);
+    assert_ne!(base, boolean, "Boolean parameter");
+    let refused = exited(&short(&["--set", "road.detrend=maybe"]), 3);
+    assert!(refused.contains("not a Boolean"), "{refused}");
 }
 
 #[test]
@@ -320,11 +252,7 @@ fn bench_reports_the_cost_per_step() {
         ])
         .output()
         .unwrap();
-    assert!(
-        output.status.success(),
-        "{}",
-        String::from_utf8_lossy(&output.stderr)
-    );
+    succeeded(&output);
     let text = String::from_utf8_lossy(&output.stdout);
     assert!(
         text.contains("µs per step") && text.contains("2 units"),
@@ -359,28 +287,19 @@ fn run_and_inspect_take_the_limits_and_the_external_fmu_allowance() {
     let dir = tempfile::tempdir().unwrap();
     let system = write_system(dir.path());
     let out = dir.path().join("out.csv");
-    let run = |extra: &[&str]| {
-        cosim()
-            .args(["run", system.to_str().unwrap(), "--step", "0.1", "--out"])
-            .arg(&out)
-            .args(extra)
-            .output()
-            .unwrap()
-    };
+    let limited = |limits: &[&str]| run(&system, &[&["--step", "0.1"][..], limits].concat(), &out);
     // The .ssp holds faulty.fmu (about 250 KB), over 64 KiB.
-    let output = run(&["--max-entry-size", "64KiB"]);
-    assert_eq!(output.status.code(), Some(3));
-    let stderr = String::from_utf8_lossy(&output.stderr);
+    let stderr = exited(&limited(&["--max-entry-size", "64KiB"]), 3);
     assert!(
         stderr.contains("past the per-entry limit of 64KiB (raise with --max-entry-size)"),
         "{stderr}"
     );
-    let output = run(&["--max-entry-size", "64MiB", "--max-total-size", "1GiB"]);
-    assert!(
-        output.status.success(),
-        "{}",
-        String::from_utf8_lossy(&output.stderr)
-    );
+    succeeded(&limited(&[
+        "--max-entry-size",
+        "64MiB",
+        "--max-total-size",
+        "1GiB",
+    ]));
 
     // A folder system whose component lies outside it.
     let folder = dir.path().join("folder");
@@ -394,38 +313,27 @@ fn run_and_inspect_take_the_limits_and_the_external_fmu_allowance() {
         fmu.display()
     );
     std::fs::write(folder.join("SystemStructure.ssd"), ssd).unwrap();
-    let run = |extra: &[&str]| {
-        cosim()
-            .arg("run")
-            .arg(&folder)
-            .args(["--stop", "0.2", "--step", "0.1", "--out"])
-            .arg(&out)
-            .args(extra)
-            .output()
-            .unwrap()
-    };
-    let output = run(&[]);
-    assert_eq!(output.status.code(), Some(3));
-    let stderr = String::from_utf8_lossy(&output.stderr);
+    let short = ["--stop", "0.2", "--step", "0.1"];
+    let stderr = exited(&run(&folder, &short, &out), 3);
     assert!(
         stderr.contains("component \"p\"") && stderr.contains("--allow-external-fmus"),
         "{stderr}"
     );
-    let output = run(&["--allow-external-fmus"]);
-    assert!(
-        output.status.success(),
-        "{}",
-        String::from_utf8_lossy(&output.stderr)
-    );
+    succeeded(&run(
+        &folder,
+        &[&short[..], &["--allow-external-fmus"]].concat(),
+        &out,
+    ));
 
-    let output = cosim()
-        .arg("inspect")
-        .arg(&fmu)
-        .args(["--max-xml-size", "1KiB"])
-        .output()
-        .unwrap();
-    assert_eq!(output.status.code(), Some(3));
-    let stderr = String::from_utf8_lossy(&output.stderr);
+    let stderr = exited(
+        &cosim()
+            .arg("inspect")
+            .arg(&fmu)
+            .args(["--max-xml-size", "1KiB"])
+            .output()
+            .unwrap(),
+        3,
+    );
     assert!(stderr.contains("raise with --max-xml-size"), "{stderr}");
 }
 
@@ -445,13 +353,7 @@ fn out_is_checked_first_never_the_input_and_an_old_file_survives_a_refused_run()
     let dir = tempfile::tempdir().unwrap();
     let system = write_system(dir.path());
     let archive = std::fs::read(&system).unwrap();
-    let output = cosim()
-        .args(["run", system.to_str().unwrap(), "--step", "0.1", "--out"])
-        .arg(&system)
-        .output()
-        .unwrap();
-    assert_eq!(output.status.code(), Some(3));
-    let stderr = String::from_utf8_lossy(&output.stderr);
+    let stderr = exited(&run(&system, &["--step", "0.1"], &system), 3);
     assert!(stderr.contains("refusing to overwrite it"), "{stderr}");
     assert_eq!(
         std::fs::read(&system).unwrap(),
@@ -462,24 +364,15 @@ fn out_is_checked_first_never_the_input_and_an_old_file_survives_a_refused_run()
     // A run refused before it starts (an unknown parameter) leaves an old --out as it was.
     let out = dir.path().join("out.csv");
     std::fs::write(&out, "old results\n").unwrap();
-    let output = cosim()
-        .args(["run", system.to_str().unwrap(), "--step", "0.1"])
-        .args(["--set", "p.no_such=1", "--out"])
-        .arg(&out)
-        .output()
-        .unwrap();
-    assert_eq!(output.status.code(), Some(3));
+    exited(
+        &run(&system, &["--step", "0.1", "--set", "p.no_such=1"], &out),
+        3,
+    );
     assert_eq!(std::fs::read_to_string(&out).unwrap(), "old results\n");
     // Also one refused after the results file was opened (the FMUs load, then a recorded
     // variable does not exist).
-    let output = cosim()
-        .args(["run", system.to_str().unwrap(), "--step", "0.1"])
-        .args(["--record", "p.no_such", "--out"])
-        .arg(&out)
-        .output()
-        .unwrap();
-    assert_eq!(output.status.code(), Some(3));
-    let stderr = String::from_utf8_lossy(&output.stderr);
+    let refused = run(&system, &["--step", "0.1", "--record", "p.no_such"], &out);
+    let stderr = exited(&refused, 3);
     assert!(stderr.contains("out.csv left as it was"), "{stderr}");
     assert_eq!(std::fs::read_to_string(&out).unwrap(), "old results\n");
     assert_eq!(
@@ -508,15 +401,8 @@ fn option_ranges_are_checked_up_front() {
         assert_eq!(output.status.code(), Some(2), "{args:?}: {stderr}");
         assert!(stderr.contains("0 is not in 1.."), "{args:?}: {stderr}");
     }
-    let output = cosim()
-        .args([
-            "run", system, "--stop", "1e300", "--step", "1e-300", "--out",
-        ])
-        .arg(&out)
-        .output()
-        .unwrap();
-    let stderr = String::from_utf8_lossy(&output.stderr);
-    assert_eq!(output.status.code(), Some(3), "{stderr}");
+    let steps = ["--stop", "1e300", "--step", "1e-300"];
+    let stderr = exited(&run(Path::new(system), &steps, &out), 3);
     assert!(stderr.contains("MAX_STEPS"), "{stderr}");
     assert!(!out.exists());
 }
@@ -642,15 +528,11 @@ fn a_unit_that_asks_to_stop_ends_the_run_with_exit_zero_and_names_itself() {
     let path = dir.path().join("s.ssp");
     ssp::write_ssp(&system, &path, ParameterStyle::Inline).unwrap();
     let out = dir.path().join("out.csv");
-    let output = cosim()
-        .args(["run", path.to_str().unwrap(), "--step", "0.1"])
-        .args(["--set", "t.stop_at=0.3", "--set", "t.label=a \"b\""])
-        .arg("--out")
-        .arg(&out)
-        .output()
-        .unwrap();
-    let stderr = String::from_utf8_lossy(&output.stderr);
-    assert_eq!(output.status.code(), Some(0), "{stderr}");
+    let settings = ["--set", "t.stop_at=0.3", "--set", "t.label=a \"b\""];
+    let stderr = exited(
+        &run(&path, &[&["--step", "0.1"][..], &settings].concat(), &out),
+        0,
+    );
     assert!(
         stderr.contains("t asked to stop") && stderr.contains("t = 0.3"),
         "{stderr}"
@@ -674,25 +556,26 @@ fn the_file_size_limit_gives_whole_rows_and_the_marker_not_a_kill() {
     // `ulimit -f 4096`: 2 MiB, room for the unpacked FMU's library (about 0.7 MB), reached
     // by the CSV after some ten thousand rows; SIGXFSZ at its default disposition would
     // kill cosim with no marker and leave its `.partial` file behind.
-    let output = Command::new("bash")
-        .arg("-c")
-        .arg("ulimit -f 4096 && exec \"$@\"")
-        .arg("cosim")
-        .arg(env!("CARGO_BIN_EXE_cosim"))
-        .args([
-            "run",
-            system.to_str().unwrap(),
-            "--stop",
-            "1000",
-            "--step",
-            "0.001",
-        ])
-        .arg("--out")
-        .arg(&out)
-        .output()
-        .unwrap();
-    let stderr = String::from_utf8_lossy(&output.stderr);
-    assert_eq!(output.status.code(), Some(1), "{stderr}");
+    exited(
+        &Command::new("bash")
+            .arg("-c")
+            .arg("ulimit -f 4096 && exec \"$@\"")
+            .arg("cosim")
+            .arg(env!("CARGO_BIN_EXE_cosim"))
+            .args([
+                "run",
+                system.to_str().unwrap(),
+                "--stop",
+                "1000",
+                "--step",
+                "0.001",
+            ])
+            .arg("--out")
+            .arg(&out)
+            .output()
+            .unwrap(),
+        1,
+    );
     let csv = std::fs::read_to_string(&out).unwrap();
     let last = csv.lines().last().unwrap();
     assert!(last.starts_with("# INCOMPLETE: "), "{last}");
@@ -719,11 +602,7 @@ fn a_folder_systems_own_description_is_refused_as_out() {
     zip.extract(&folder).unwrap();
     let ssd = folder.join("SystemStructure.ssd");
     let before = std::fs::read(&ssd).unwrap();
-    let output = cosim()
-        .args(["run", folder.to_str().unwrap(), "--step", "0.1", "--out"])
-        .arg(&ssd)
-        .output()
-        .unwrap();
+    let output = run(&folder, &["--step", "0.1"], &ssd);
     let stderr = String::from_utf8_lossy(&output.stderr);
     assert_ne!(output.status.code(), Some(0), "{stderr}");
     assert!(stderr.contains("refusing to overwrite"), "{stderr}");

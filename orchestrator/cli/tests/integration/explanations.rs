@@ -2,7 +2,7 @@
 //! smooth road or where the deck has no truck mode in step, the deck-mass caveat only on the
 //! slab-only plate, and the crawl with the truck itself beside the constant loads' crawl.
 
-use super::support::run_study;
+use super::support::{run_compared, run_study};
 
 fn headline_lines(stdout: &str) -> Vec<&str> {
     stdout.lines().filter(|l| !l.trim().is_empty()).collect()
@@ -12,18 +12,7 @@ fn headline_lines(stdout: &str) -> Vec<&str> {
 /// impact of 0.09 %. A smooth road has no forcing to resonate with.
 #[test]
 fn a_smooth_road_at_crawl_speeds_is_not_resonant() {
-    let (_out, stdout) = run_study(&[
-        "--set",
-        "road.roughness=1e-12",
-        "--speeds",
-        "5,20",
-        "--realizations",
-        "1",
-        "--couplings",
-        "two-way,one-way",
-        "--no-side-studies",
-        "--no-ssp",
-    ]);
+    let (_out, stdout) = run_compared("1", &["--set", "road.roughness=1e-12", "--speeds", "5,20"]);
     assert!(!stdout.contains("driven in resonance"), "{stdout}");
     assert!(
         !headline_lines(&stdout)
@@ -43,18 +32,7 @@ fn a_smooth_road_at_crawl_speeds_is_not_resonant() {
 /// is not explained by resonance, and there is no slab-mass caveat.
 #[test]
 fn the_fe_deck_is_not_said_to_resonate() {
-    let (_out, stdout) = run_study(&[
-        "--bridge",
-        "fe",
-        "--speeds",
-        "40",
-        "--realizations",
-        "1",
-        "--couplings",
-        "two-way,one-way",
-        "--no-side-studies",
-        "--no-ssp",
-    ]);
+    let (_out, stdout) = run_compared("1", &["--bridge", "fe", "--speeds", "40"]);
     assert!(!stdout.contains("driven in resonance"), "{stdout}");
     assert!(!stdout.contains("Deck mass: this plate"), "{stdout}");
     assert!(stdout.contains("no speed in resonance"), "{stdout}");

@@ -1,7 +1,7 @@
 //! Wheel lift-off end to end: counted in `cases.csv`, `summary.csv` and the headline when a
 //! rough road at speed throws the wheels off it, and never on a smooth road.
 
-use super::support::run_study;
+use super::support::run_compared;
 
 /// `cases.csv` as (header, rows).
 fn cases(out: &std::path::Path) -> (Vec<String>, Vec<Vec<String>>) {
@@ -31,20 +31,17 @@ fn fractions(out: &std::path::Path) -> Vec<f64> {
 /// 0.5–3.1 % of the samples; some axle must lift, every figure stays a fraction.
 #[test]
 fn a_rough_road_at_speed_lifts_wheels_and_the_report_says_so() {
-    let (out, stdout) = run_study(&[
-        "--vehicle",
-        "class9",
-        "--set",
-        "road.iso_class=\"C\"",
-        "--speeds",
-        "60",
-        "--realizations",
+    let (out, stdout) = run_compared(
         "2",
-        "--couplings",
-        "two-way,one-way",
-        "--no-side-studies",
-        "--no-ssp",
-    ]);
+        &[
+            "--vehicle",
+            "class9",
+            "--set",
+            "road.iso_class=\"C\"",
+            "--speeds",
+            "60",
+        ],
+    );
     let f = fractions(out.path());
     assert!(f.iter().all(|f| (0.0..=1.0).contains(f)), "{f:?}");
     let worst = f.iter().copied().fold(0.0, f64::max);
@@ -71,20 +68,17 @@ fn a_rough_road_at_speed_lifts_wheels_and_the_report_says_so() {
 
 #[test]
 fn a_smooth_road_lifts_no_wheel() {
-    let (out, stdout) = run_study(&[
-        "--vehicle",
-        "class9",
-        "--set",
-        "road.roughness=1e-12",
-        "--speeds",
-        "60",
-        "--realizations",
+    let (out, stdout) = run_compared(
         "1",
-        "--couplings",
-        "two-way,one-way",
-        "--no-side-studies",
-        "--no-ssp",
-    ]);
+        &[
+            "--vehicle",
+            "class9",
+            "--set",
+            "road.roughness=1e-12",
+            "--speeds",
+            "60",
+        ],
+    );
     let f = fractions(out.path());
     assert!(!f.is_empty() && f.iter().all(|&f| f == 0.0), "{f:?}");
     assert!(!stdout.contains("Wheels left the road"), "{stdout}");

@@ -4,7 +4,7 @@
 use std::path::Path;
 use std::process::{Command, Output};
 
-use super::support::{study_in, target_dir};
+use super::support::{study_in, succeeded, target_dir};
 
 /// The reduced study of these tests: one speed, one realization, every coupling and the
 /// side studies, so every kind of case and the peak-load dependency occur.
@@ -17,16 +17,6 @@ fn study(args: &[&str], dirs: &[&Path]) -> Output {
         .args(dirs)
         .output()
         .unwrap()
-}
-
-fn succeeded(done: &Output) -> String {
-    let stdout = String::from_utf8_lossy(&done.stdout).into_owned();
-    assert!(
-        done.status.success(),
-        "{stdout}\n{}",
-        String::from_utf8_lossy(&done.stderr)
-    );
-    stdout
 }
 
 /// The case ids of a plan, in the manifest's order, with the cases they depend on.

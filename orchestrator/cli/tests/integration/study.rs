@@ -2,7 +2,7 @@
 
 use std::process::Command;
 
-use super::support::{packaged_fmu, run_study, study_in, target_dir};
+use super::support::{exited, packaged_fmu, run_study, study_in, succeeded, target_dir};
 
 fn cosim() -> Command {
     Command::new(env!("CARGO_BIN_EXE_cosim"))
@@ -372,11 +372,7 @@ fn one_way_deck_response_is_the_plate_model_under_the_recorded_loads() {
         .arg(target_dir().join("fmu"))
         .output()
         .unwrap();
-    assert!(
-        done.status.success(),
-        "{}",
-        String::from_utf8_lossy(&done.stderr)
-    );
+    succeeded(&done);
     let system = ssp::read(&out.path().join("ssp/one-way_70mph_seed1.ssd")).unwrap();
     let bridge = &system.components[system.component("bridge").unwrap()];
     let real = |name: &str| match bridge.parameters.iter().find(|p| p.0 == name).map(|p| &p.1) {
@@ -490,22 +486,23 @@ fn a_reduced_study_on_both_bridges_sets_plate_and_fe_side_by_side() {
 #[test]
 fn a_t_beam_mesh_off_the_members_is_refused_naming_the_option() {
     let out = tempfile::tempdir().unwrap();
-    let done = cosim()
-        .args([
-            "study",
-            "--bridge",
-            "fe",
-            "--set",
-            "bridge.kind=fe",
-            "--set",
-            "bridge.nx=24",
-        ])
-        .arg("--out")
-        .arg(out.path())
-        .output()
-        .unwrap();
-    assert_eq!(done.status.code(), Some(2));
-    let stderr = String::from_utf8_lossy(&done.stderr);
+    let stderr = exited(
+        &cosim()
+            .args([
+                "study",
+                "--bridge",
+                "fe",
+                "--set",
+                "bridge.kind=fe",
+                "--set",
+                "bridge.nx=24",
+            ])
+            .arg("--out")
+            .arg(out.path())
+            .output()
+            .unwrap(),
+        2,
+    );
     assert!(
         stderr.contains("bridge.nx = 24: must be a multiple of 10"),
         "{stderr}"

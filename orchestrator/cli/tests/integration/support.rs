@@ -1,6 +1,31 @@
-//! Shared helpers: where the packaged units are.
+//! Shared helpers: where the packaged units are, the `cosim` command, its outcome checks and
+//! the short studies most end-to-end checks run.
 
 use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+/// The `cosim` binary under test.
+pub(crate) fn cosim() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_cosim"))
+}
+
+/// `done`'s stdout, after checking that it succeeded (naming stdout and stderr otherwise).
+pub(crate) fn succeeded(done: &Output) -> String {
+    let stdout = String::from_utf8_lossy(&done.stdout).into_owned();
+    assert!(
+        done.status.success(),
+        "{stdout}\n{}",
+        String::from_utf8_lossy(&done.stderr)
+    );
+    stdout
+}
+
+/// `done`'s stderr, after checking that it exited with `code` (naming stderr otherwise).
+pub(crate) fn exited(done: &Output, code: i32) -> String {
+    let stderr = String::from_utf8_lossy(&done.stderr).into_owned();
+    assert_eq!(done.status.code(), Some(code), "{stderr}");
+    stderr
+}
 
 /// The workspace `target/` folder.
 pub(crate) fn target_dir() -> PathBuf {
@@ -36,7 +61,7 @@ pub(crate) fn study_output(out: &Path, args: &[&str]) -> std::process::Output {
     ] {
         packaged_fmu(unit);
     }
-    std::process::Command::new(env!("CARGO_BIN_EXE_cosim"))
+    cosim()
         .arg("study")
         .args(args)
         .args(["--no-progress", "--fmu-dir"])
@@ -50,14 +75,7 @@ pub(crate) fn study_output(out: &Path, args: &[&str]) -> std::process::Output {
 /// Run `cosim study ARGS` into `out` on the packaged units (which must exist) without a
 /// progress bar; fails naming the arguments and stderr unless it succeeds. Returns stdout.
 pub(crate) fn study_in(out: &Path, args: &[&str]) -> String {
-    let done = study_output(out, args);
-    let stdout = String::from_utf8_lossy(&done.stdout).into_owned();
-    assert!(
-        done.status.success(),
-        "cosim study {args:?} failed:\n{stdout}\n{}",
-        String::from_utf8_lossy(&done.stderr)
-    );
-    stdout
+    succeeded(&study_output(out, args))
 }
 
 /// [`study_in`] a new temporary folder, returned with stdout.
@@ -65,4 +83,18 @@ pub(crate) fn run_study(args: &[&str]) -> (tempfile::TempDir, String) {
     let out = tempfile::tempdir().unwrap();
     let stdout = study_in(out.path(), args);
     (out, stdout)
+}
+
+/// [`run_study`] of `args` with `realizations` per speed and both couplings (two-way,
+/// one-way) compared, without the side studies and the SSP export.
+pub(crate) fn run_compared(realizations: &str, args: &[&str]) -> (tempfile::TempDir, String) {
+    let short = [
+        "--realizations",
+        realizations,
+        "--couplings",
+        "two-way,one-way",
+        "--no-side-studies",
+        "--no-ssp",
+    ];
+    run_study(&[args, &short].concat())
 }

@@ -4,7 +4,7 @@
 
 use std::process::{Command, Output};
 
-use super::support::{run_study, study_output};
+use super::support::{exited, run_study, study_output, succeeded};
 
 /// `cosim study ARGS --out OUT`, whatever its outcome.
 fn study(args: &[&str], out: &std::path::Path) -> Output {
@@ -24,9 +24,7 @@ const SHORT: [&str; 5] = [
 fn a_unit_slip_is_refused_with_the_unit_meant_and_force_runs_into_the_results_check() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("out");
-    let refused = study(&["--set", "bridge.thickness=580"], &out);
-    let stderr = String::from_utf8_lossy(&refused.stderr);
-    assert_eq!(refused.status.code(), Some(2), "{stderr}");
+    let stderr = exited(&study(&["--set", "bridge.thickness=580"], &out), 2);
     assert!(
         stderr.contains("bridge.thickness = 580 m gives a fundamental frequency of 0.06361 Hz")
             && stderr.contains("did you mean mm?")
@@ -46,9 +44,7 @@ fn a_unit_slip_is_refused_with_the_unit_meant_and_force_runs_into_the_results_ch
         "--vehicle",
         "class9",
     ];
-    let refused = study(&beam, &out);
-    let stderr = String::from_utf8_lossy(&refused.stderr);
-    assert_eq!(refused.status.code(), Some(2), "{stderr}");
+    let stderr = exited(&study(&beam, &out), 2);
     assert!(
         stderr.contains("bridge.ei = 8.75e7 N·m²") && stderr.contains("did you mean kN·m²?"),
         "{stderr}"
@@ -57,9 +53,7 @@ fn a_unit_slip_is_refused_with_the_unit_meant_and_force_runs_into_the_results_ch
     // no report.
     let mut args = vec!["--set", "bridge.thickness=580", "--force", "--speeds", "60"];
     args.extend(SHORT);
-    let forced = study(&args, &out);
-    let stderr = String::from_utf8_lossy(&forced.stderr);
-    assert_eq!(forced.status.code(), Some(1), "{stderr}");
+    let stderr = exited(&study(&args, &out), 1);
     assert!(
         stderr.contains("results cannot be right") && stderr.contains("the mean impact is -8"),
         "{stderr}"
@@ -152,16 +146,12 @@ fn us_units_reach_the_tables_and_the_csv_headers() {
 fn negative_values_parse_and_are_refused_by_their_own_rule() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("out");
-    let done = study(&["--speeds", "-40,60"], &out);
-    let stderr = String::from_utf8_lossy(&done.stderr);
-    assert_eq!(done.status.code(), Some(2), "{stderr}");
+    let stderr = exited(&study(&["--speeds", "-40,60"], &out), 2);
     assert!(
         stderr.contains("speeds = -40 mph: a negative speed"),
         "{stderr}"
     );
-    let done = study(&["--approach", "-5m"], &out);
-    let stderr = String::from_utf8_lossy(&done.stderr);
-    assert_eq!(done.status.code(), Some(2), "{stderr}");
+    let stderr = exited(&study(&["--approach", "-5m"], &out), 2);
     assert!(stderr.contains("road.approach = -5"), "{stderr}");
     let done = study(&["--speeds", "60 knots"], &out);
     let stderr = String::from_utf8_lossy(&done.stderr);
@@ -181,9 +171,7 @@ fn an_out_folder_of_someone_elses_is_refused_and_a_failed_run_leaves_no_folder()
     std::fs::write(theirs.join("notes.txt"), "keep").unwrap();
     let mut args = vec!["--speeds", "60"];
     args.extend(SHORT);
-    let done = study(&args, &theirs);
-    let stderr = String::from_utf8_lossy(&done.stderr);
-    assert_eq!(done.status.code(), Some(2), "{stderr}");
+    let stderr = exited(&study(&args, &theirs), 2);
     assert!(
         stderr.contains("the folder holds \"notes.txt\", which no study wrote"),
         "{stderr}"
@@ -196,11 +184,7 @@ fn an_out_folder_of_someone_elses_is_refused_and_a_failed_run_leaves_no_folder()
     let (out, _) = run_study(&args);
     std::fs::write(out.path().join("notes.txt"), "keep").unwrap();
     let again = study(&args, out.path());
-    assert!(
-        again.status.success(),
-        "{}",
-        String::from_utf8_lossy(&again.stderr)
-    );
+    succeeded(&again);
     assert!(out.path().join("notes.txt").is_file());
     // A run that fails (no units where it looks) in a new folder leaves no folder.
     let new = dir.path().join("new");

@@ -9,8 +9,9 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 use orchestrator::master::{MemoryRecorder, Options, Summary};
 use orchestrator::ssp::System;
 
-use crate::master::{algorithm, oscillator_of};
+use crate::master::algorithm;
 use crate::mock;
+use crate::packaged::oscillator_of;
 
 fn options(name: &str, step: f64, derivatives: bool) -> Options {
     Options {

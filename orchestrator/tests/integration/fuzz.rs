@@ -6,8 +6,9 @@ use std::path::Path;
 
 use abi_harness::mutate::{Mutator, cases, no_panic};
 use fmi2_schema::ModelDescription;
-use orchestrator::ssp::{self, ParameterStyle, System};
+use orchestrator::ssp::{self, ParameterStyle};
 
+use crate::packaged::faulty_oscillator;
 use crate::support::{description_of, packaged_fmu};
 
 #[test]
@@ -39,13 +40,7 @@ fn mutated_model_descriptions_never_panic_the_reader_or_the_checks() {
 
 /// A folder holding an oscillator system (two `faulty` units) as the SSP writer lays it out.
 fn system_folder(dir: &Path) -> String {
-    let fmu = packaged_fmu("faulty");
-    let mut system = System::new("oscillator");
-    system.add_component("p", &fmu).unwrap();
-    system.add_component("q", &fmu).unwrap();
-    system.connect("p.y", "q.u").unwrap();
-    system.connect("q.y", "p.u").unwrap();
-    system.set("p.x0", "1", "test").unwrap();
+    let mut system = faulty_oscillator();
     system.experiment.stop = Some(1.0);
     let archive = dir.join("oscillator.ssp");
     ssp::write_ssp(&system, &archive, ParameterStyle::Inline).unwrap();

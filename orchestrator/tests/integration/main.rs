@@ -14,6 +14,7 @@ mod importer;
 mod iterative;
 mod master;
 mod mock;
+mod packaged;
 mod ssp;
 mod support;
 mod textual;

@@ -13,24 +13,10 @@ use orchestrator::results::CsvRecorder;
 use orchestrator::ssp::System;
 
 use crate::mock;
-use crate::support::packaged_fmu;
+use crate::packaged::{faulty_oscillator, oscillator_of};
 
 pub(crate) fn algorithm(name: &str) -> &'static AlgorithmEntry {
     master::algorithm(name).unwrap_or_else(|| panic!("{name} is registered"))
-}
-
-/// x1' = u1 = x2, x2' = −u2 = −x1 from (1, 0): x1 = cos t, x2 = −sin t; `add` adds a
-/// component (a mock, or the packaged FMU).
-pub(crate) fn oscillator_of(add: &dyn Fn(&mut System, &str)) -> System {
-    let mut system = System::new("oscillator");
-    add(&mut system, "p");
-    add(&mut system, "q");
-    system.connect("p.y", "q.u").unwrap();
-    system.connect("q.y", "p.u").unwrap();
-    for (name, value) in [("p.a", "0"), ("q.a", "0"), ("q.b", "-1"), ("p.x0", "1")] {
-        system.set(name, value, "test").unwrap();
-    }
-    system
 }
 
 pub(crate) fn oscillator() -> System {
@@ -229,9 +215,7 @@ fn initialization_settles_a_contracting_loop_and_refuses_a_divergent_one() {
 
 #[test]
 fn a_failing_fmu_step_leaves_marked_partial_results() {
-    let mut system = oscillator_of(&|system, name| {
-        system.add_component(name, &packaged_fmu("faulty")).unwrap();
-    });
+    let mut system = faulty_oscillator();
     system.set("q.fail_at", "0.35", "test").unwrap();
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path().join("out.csv");
@@ -325,9 +309,7 @@ fn fmpy_initialization_feeds_zero_first() {
 
 #[test]
 fn the_mock_steps_like_the_faulty_fmu() {
-    let fmu = oscillator_of(&|system, name| {
-        system.add_component(name, &packaged_fmu("faulty")).unwrap();
-    });
+    let fmu = faulty_oscillator();
     for name in ["jacobi", "gauss-seidel"] {
         let options = Options {
             step: 0.01,

@@ -5,7 +5,8 @@ use std::process::{Command, Output};
 
 use orchestrator::ssp::{self, ParameterStyle, System};
 
-use crate::support::{cosim, exited, packaged_fmu, succeeded, target_dir};
+use crate::packaged::faulty_oscillator;
+use crate::support::{cosim, exited, interrupt, packaged_fmu, succeeded, target_dir};
 
 /// `cosim run SYSTEM ARGS --out OUT`, whatever its outcome.
 fn run(system: &Path, args: &[&str], out: &Path) -> Output {
@@ -21,16 +22,8 @@ fn run(system: &Path, args: &[&str], out: &Path) -> Output {
 
 /// The oscillator of the master tests as an .ssp file, with an unconnected declared output.
 fn write_system(dir: &Path) -> std::path::PathBuf {
-    let fmu = packaged_fmu("faulty");
-    let mut system = System::new("oscillator");
-    system.add_component("p", &fmu).unwrap();
-    system.add_component("q", &fmu).unwrap();
-    system.connect("p.y", "q.u").unwrap();
-    system.connect("q.y", "p.u").unwrap();
+    let mut system = faulty_oscillator();
     system.declare(1, "x", "test").unwrap();
-    for (name, value) in [("p.a", "0"), ("q.a", "0"), ("q.b", "-1"), ("p.x0", "1")] {
-        system.set(name, value, "test").unwrap();
-    }
     system.experiment.stop = Some(1.0);
     let path = dir.join("oscillator.ssp");
     ssp::write_ssp(&system, &path, ParameterStyle::Inline).unwrap();
@@ -441,14 +434,7 @@ fn a_signal_stops_the_run_between_rows_marks_the_file_and_cleans_up() {
             assert!(started.elapsed().as_secs() < 60, "the run never wrote rows");
             std::thread::sleep(std::time::Duration::from_millis(20));
         }
-        let killed = Command::new("kill")
-            .args([signal, &child.id().to_string()])
-            .status()
-            .unwrap();
-        assert!(killed.success());
-        let output = child.wait_with_output().unwrap();
-        let stderr = String::from_utf8_lossy(&output.stderr);
-        assert_eq!(output.status.code(), Some(code), "{signal}: {stderr}");
+        exited(&interrupt(child, signal), code);
         let csv = std::fs::read_to_string(&out).unwrap();
         let lines: Vec<&str> = csv.lines().collect();
         let (last, rows) = lines.split_last().unwrap();

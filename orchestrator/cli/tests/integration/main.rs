@@ -11,6 +11,8 @@ mod explanations;
 mod golden;
 mod lift_off;
 mod opposing;
+#[path = "../../../tests/integration/packaged.rs"]
+mod packaged;
 mod plan;
 mod study;
 mod study_file;

@@ -2,7 +2,7 @@
 
 use std::process::Command;
 
-use super::support::{exited, packaged_fmu, run_study, study_in, succeeded, target_dir};
+use super::support::{exited, interrupt, packaged_fmu, run_study, study_in, succeeded, target_dir};
 
 fn cosim() -> Command {
     Command::new(env!("CARGO_BIN_EXE_cosim"))
@@ -577,14 +577,8 @@ fn an_interrupted_study_stops_its_cases_and_leaves_no_report() {
             );
             std::thread::sleep(std::time::Duration::from_millis(20));
         }
-        let killed = Command::new("kill")
-            .args([signal, &child.id().to_string()])
-            .status()
-            .unwrap();
-        assert!(killed.success());
-        let output = child.wait_with_output().unwrap();
-        let stderr = String::from_utf8_lossy(&output.stderr);
-        assert_eq!(output.status.code(), Some(code), "{signal}: {stderr}");
+        let output = interrupt(child, signal);
+        let stderr = exited(&output, code);
         let name = format!("SIG{}", &signal[1..]);
         assert!(
             stderr.contains(&format!("interrupted by {name}")) && stderr.contains("no report"),

@@ -1,8 +1,10 @@
 //! Shared helpers: where the packaged units are, the `cosim` command, its outcome checks and
 //! the short studies most end-to-end checks run.
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::process::{Command, Output};
+
+pub(crate) use crate::packaged::{packaged_fmu, target_dir};
 
 /// The `cosim` binary under test.
 pub(crate) fn cosim() -> Command {
@@ -27,24 +29,14 @@ pub(crate) fn exited(done: &Output, code: i32) -> String {
     stderr
 }
 
-/// The workspace `target/` folder.
-pub(crate) fn target_dir() -> PathBuf {
-    match std::env::var_os("CARGO_TARGET_DIR") {
-        Some(dir) => PathBuf::from(dir),
-        None => Path::new(env!("CARGO_MANIFEST_DIR")).join("../../target"),
-    }
-}
-
-/// `target/fmu/<id>.fmu`, or a failure that says how to build it.
-pub(crate) fn packaged_fmu(id: &str) -> PathBuf {
-    let path = target_dir().join("fmu").join(format!("{id}.fmu"));
-    assert!(
-        path.is_file(),
-        "{} is missing: run `cargo fmu` (it packages every unit, including the test-only \
-         ones) before `cargo test -p cosim`",
-        path.display()
-    );
-    path
+/// Send `signal` (`-TERM`, `-INT` …) to `child` and wait for it to end.
+pub(crate) fn interrupt(child: std::process::Child, signal: &str) -> Output {
+    let killed = Command::new("kill")
+        .args([signal, &child.id().to_string()])
+        .status()
+        .unwrap();
+    assert!(killed.success(), "kill {signal}");
+    child.wait_with_output().unwrap()
 }
 
 /// `cosim study ARGS --out OUT` on the packaged units (which must exist), without a progress

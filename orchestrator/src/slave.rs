@@ -11,6 +11,48 @@ use std::any::Any;
 
 use crate::fmu::FmuError;
 
+/// Time derivatives of Real variables as FMI passes them, three arrays of one length:
+/// `values[i]` is the `orders[i]`-th time derivative of the variable `vrs[i]`. A set call
+/// reads `values`, a get call writes them.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Derivatives {
+    /// Value references.
+    pub vrs: Vec<u32>,
+    /// The order of each derivative (1: the first).
+    pub orders: Vec<i32>,
+    /// The derivatives.
+    pub values: Vec<f64>,
+}
+
+impl Derivatives {
+    /// The first derivatives of `vrs`, zero until set or read.
+    pub fn first(vrs: &[u32]) -> Self {
+        Derivatives {
+            vrs: vrs.to_vec(),
+            orders: vec![1; vrs.len()],
+            values: vec![0.0; vrs.len()],
+        }
+    }
+
+    /// The index of `vr`'s first derivative, added (zero) when it is not here yet.
+    pub fn first_of(&mut self, vr: u32) -> usize {
+        match self.vrs.iter().position(|&v| v == vr) {
+            Some(j) => j,
+            None => {
+                self.vrs.push(vr);
+                self.orders.push(1);
+                self.values.push(0.0);
+                self.vrs.len() - 1
+            }
+        }
+    }
+
+    /// No derivative.
+    pub fn is_empty(&self) -> bool {
+        self.vrs.is_empty()
+    }
+}
+
 /// A saved state of a slave, opaque to the master; valid only for the slave that made it
 /// (a slave refuses a state that is not its own kind).
 pub struct SlaveState(Box<dyn Any + Send>);
@@ -96,28 +138,19 @@ pub trait Slave: Send {
     /// `fmi2SetRealInputDerivatives`, for a slave that declares `canInterpolateInputs`). A
     /// slave without input interpolation need not implement it: the master calls it only
     /// for slaves whose description declares the capability.
-    fn set_real_input_derivatives(
-        &mut self,
-        vrs: &[u32],
-        orders: &[i32],
-        values: &[f64],
-    ) -> Result<(), FmuError> {
-        let _ = (vrs, orders, values);
+    fn set_real_input_derivatives(&mut self, inputs: &Derivatives) -> Result<(), FmuError> {
+        let _ = inputs;
         Err(FmuError::NotImplemented {
             instance: self.name().to_owned(),
             function: "fmi2SetRealInputDerivatives",
         })
     }
-    /// Read time derivatives of Real outputs now (FMI 2.0: `fmi2GetRealOutputDerivatives`,
-    /// FMI 3.0: `fmi3GetOutputDerivatives`; for a slave that declares
-    /// `maxOutputDerivativeOrder` ≥ the order). See [`Slave::set_real_input_derivatives`].
-    fn get_real_output_derivatives(
-        &mut self,
-        vrs: &[u32],
-        orders: &[i32],
-        values: &mut [f64],
-    ) -> Result<(), FmuError> {
-        let _ = (vrs, orders, values);
+    /// Read time derivatives of Real outputs now into `outputs.values` (FMI 2.0:
+    /// `fmi2GetRealOutputDerivatives`, FMI 3.0: `fmi3GetOutputDerivatives`; for a slave that
+    /// declares `maxOutputDerivativeOrder` ≥ the order). See
+    /// [`Slave::set_real_input_derivatives`].
+    fn get_real_output_derivatives(&mut self, outputs: &mut Derivatives) -> Result<(), FmuError> {
+        let _ = outputs;
         Err(FmuError::NotImplemented {
             instance: self.name().to_owned(),
             function: "fmi2GetRealOutputDerivatives",

@@ -1,7 +1,7 @@
 //! An instance of either FMI version as a master's [`Slave`]: every call goes through the
 //! instance's state machine, states are [`FmuState`]s.
 
-use crate::slave::{Slave, SlaveState};
+use crate::slave::{Derivatives, Slave, SlaveState};
 
 use super::version::{Fmi, Value};
 use super::{FmuError, FmuState, Instance};
@@ -87,20 +87,10 @@ where
     fn last_successful_time(&mut self) -> Option<f64> {
         V::last_successful_time(self)
     }
-    fn set_real_input_derivatives(
-        &mut self,
-        vrs: &[u32],
-        orders: &[i32],
-        values: &[f64],
-    ) -> Result<(), FmuError> {
-        V::set_real_input_derivatives(self, vrs, orders, values)
+    fn set_real_input_derivatives(&mut self, inputs: &Derivatives) -> Result<(), FmuError> {
+        V::set_real_input_derivatives(self, inputs)
     }
-    fn get_real_output_derivatives(
-        &mut self,
-        vrs: &[u32],
-        orders: &[i32],
-        values: &mut [f64],
-    ) -> Result<(), FmuError> {
-        V::get_real_output_derivatives(self, vrs, orders, values)
+    fn get_real_output_derivatives(&mut self, outputs: &mut Derivatives) -> Result<(), FmuError> {
+        V::get_real_output_derivatives(self, outputs)
     }
 }

@@ -14,6 +14,7 @@ use std::path::Path;
 use std::sync::Arc;
 
 use super::{FmiVersion, Fmu, FmuError, Instance, Library, Log};
+use crate::slave::Derivatives;
 
 /// An instance handle as both versions define it (`fmi2Component`, `fmi3Instance`).
 pub type Handle = *mut c_void;
@@ -113,21 +114,17 @@ pub trait Fmi: Sized + Send + Sync + 'static {
     /// Time derivatives of Real inputs (only versions and FMUs that have them).
     fn set_real_input_derivatives(
         instance: &mut Instance<Self>,
-        vrs: &[u32],
-        orders: &[i32],
-        values: &[f64],
+        inputs: &Derivatives,
     ) -> Result<(), FmuError> {
-        let _ = (vrs, orders, values);
+        let _ = inputs;
         Err(instance.not_implemented("fmi2SetRealInputDerivatives"))
     }
     /// Time derivatives of Real outputs (only versions and FMUs that have them).
     fn get_real_output_derivatives(
         instance: &mut Instance<Self>,
-        vrs: &[u32],
-        orders: &[i32],
-        values: &mut [f64],
+        outputs: &mut Derivatives,
     ) -> Result<(), FmuError> {
-        let _ = (vrs, orders, values);
+        let _ = outputs;
         Err(instance.not_implemented("fmi2GetRealOutputDerivatives"))
     }
 }

@@ -26,33 +26,28 @@ use crate::fmu::FmuError;
 use crate::ssp::System;
 
 use super::plan::Node;
+use crate::slave::Derivatives;
 
 /// The derivative buffers of one node (empty: the node gets and gives none).
 #[derive(Debug, Default)]
 pub(crate) struct Derivs {
-    /// Slots into `in_real` of the inputs that get a derivative, their value references,
-    /// orders (1) and values.
+    /// Slots into `in_real` of the inputs that get a derivative, and their first derivatives.
     pub(crate) in_slots: Vec<usize>,
-    pub(crate) in_vrs: Vec<u32>,
-    pub(crate) in_orders: Vec<i32>,
-    pub(crate) in_values: Vec<f64>,
-    /// Per input: the source node and index into its `out_values`, if the source gives
+    pub(crate) inputs: Derivatives,
+    /// Per input: the source node and index into its `outputs`, if the source gives
     /// output derivatives.
     pub(crate) in_source: Vec<Option<(usize, usize)>>,
     /// Saved input values while a node steps on shifted ones.
     pub(crate) scratch: Vec<f64>,
-    /// Outputs whose derivatives are read after each step: slots into `out_real`, value
-    /// references, orders (1) and values.
-    pub(crate) out_slots: Vec<usize>,
-    pub(crate) out_vrs: Vec<u32>,
-    pub(crate) out_orders: Vec<i32>,
-    pub(crate) out_values: Vec<f64>,
+    /// Outputs whose first derivatives are read after each step (their value references in
+    /// `out_real` order of first use).
+    pub(crate) outputs: Derivatives,
 }
 
 impl Derivs {
     /// True when this node takes input derivatives.
     pub(crate) fn interpolates(&self) -> bool {
-        !self.in_vrs.is_empty()
+        !self.inputs.is_empty()
     }
 }
 
@@ -115,18 +110,7 @@ pub(crate) fn plan(system: &System, nodes: &mut [Node], secant: bool) -> Derivat
                 None
             } else if gives_derivatives(system, source) {
                 let vr = nodes[source].out_real.vrs[link.from];
-                let der = &mut nodes[source].der;
-                let j = match der.out_vrs.iter().position(|&v| v == vr) {
-                    Some(j) => j,
-                    None => {
-                        der.out_slots.push(link.from);
-                        der.out_vrs.push(vr);
-                        der.out_orders.push(1);
-                        der.out_values.push(0.0);
-                        der.out_vrs.len() - 1
-                    }
-                };
-                Some((source, j))
+                Some((source, nodes[source].der.outputs.first_of(vr)))
             } else {
                 used.held += 1;
                 if !noted[source].1 {
@@ -151,9 +135,7 @@ pub(crate) fn plan(system: &System, nodes: &mut [Node], secant: bool) -> Derivat
                 continue;
             }
             der.in_slots.push(link.to);
-            der.in_vrs.push(vr);
-            der.in_orders.push(1);
-            der.in_values.push(0.0);
+            der.inputs.first_of(vr);
             der.in_source.push(from);
             der.scratch.push(0.0);
             used.interpolated += 1;
@@ -180,8 +162,8 @@ pub(crate) fn pull_derivatives(nodes: &mut [Node], i: usize, from: impl Fn(usize
         if let Some((source, j)) = nodes[i].der.in_source[k]
             && from(source)
         {
-            let value = nodes[source].der.out_values[j];
-            nodes[i].der.in_values[k] = value;
+            let value = nodes[source].der.outputs.values[j];
+            nodes[i].der.inputs.values[k] = value;
         }
     }
 }

@@ -133,12 +133,8 @@ impl Node {
     /// Read the output derivatives the run passes on (none without input derivatives).
     pub(crate) fn get_output_derivatives(&mut self) -> Result<(), FmuError> {
         let der = &mut self.der;
-        if !der.out_vrs.is_empty() {
-            self.slave.get_real_output_derivatives(
-                &der.out_vrs,
-                &der.out_orders,
-                &mut der.out_values,
-            )?;
+        if !der.outputs.is_empty() {
+            self.slave.get_real_output_derivatives(&mut der.outputs)?;
         }
         Ok(())
     }
@@ -148,9 +144,7 @@ impl Node {
     pub(crate) fn step(&mut self, time: f64, step: f64) -> Result<(), FmuError> {
         self.set_inputs()?;
         if self.der.interpolates() {
-            let der = &self.der;
-            self.slave
-                .set_real_input_derivatives(&der.in_vrs, &der.in_orders, &der.in_values)?;
+            self.slave.set_real_input_derivatives(&self.der.inputs)?;
         }
         self.slave.do_step(time, step)?;
         self.get_outputs()?;
@@ -169,7 +163,7 @@ impl Node {
         for k in 0..self.der.in_slots.len() {
             let slot = self.der.in_slots[k];
             let end = self.in_real.values[slot];
-            self.der.in_values[k] = (end - start[slot]) / step;
+            self.der.inputs.values[k] = (end - start[slot]) / step;
             self.der.scratch[k] = end;
             self.in_real.values[slot] = start[slot];
         }
@@ -196,7 +190,7 @@ impl Node {
             if let Some((source, _)) = self.der.in_source[k]
                 && ended(source)
             {
-                self.in_real.values[slot] -= step * self.der.in_values[k];
+                self.in_real.values[slot] -= step * self.der.inputs.values[k];
                 shifted = true;
             }
         }

@@ -7,6 +7,7 @@ use std::sync::Arc;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
 use orchestrator::master::{MemoryRecorder, Options, Summary};
+use orchestrator::slave::Derivatives;
 use orchestrator::ssp::System;
 
 use crate::master::algorithm;
@@ -131,10 +132,11 @@ fn packaged_units_answer_derivative_calls_and_refuse_bad_ones() {
     let vr = |fmu: &Fmu, name: &str| fmu.description().variable(name).unwrap().value_reference;
     let (x1, z1) = (vr(&truck, "x[1]"), vr(&truck, "z_road[1]"));
     let mut t = started(&truck);
-    let mut d = [0.0];
-    t.get_real_output_derivatives(&[x1], &[1], &mut d).unwrap();
-    assert_eq!(d[0], 20.0, "the wheels travel at the truck's speed");
-    t.set_real_input_derivatives(&[z1], &[1], &[0.01]).unwrap();
+    let mut d = Derivatives::first(&[x1]);
+    t.get_real_output_derivatives(&mut d).unwrap();
+    assert_eq!(d.values[0], 20.0, "the wheels travel at the truck's speed");
+    t.set_real_input_derivatives(&derivative(z1, 1, 0.01))
+        .unwrap();
     t.do_step(0.0, 0.002).unwrap();
     let mut z = [0.0];
     t.get_real(&[z1], &mut z).unwrap();
@@ -150,7 +152,7 @@ fn packaged_units_answer_derivative_calls_and_refuse_bad_ones() {
     ] {
         let mut t = started(&truck);
         let error = t
-            .set_real_input_derivatives(&[vrs], &[orders], &[values])
+            .set_real_input_derivatives(&derivative(vrs, orders, values))
             .unwrap_err()
             .to_string();
         assert!(error.contains(says), "{error}");
@@ -160,9 +162,11 @@ fn packaged_units_answer_derivative_calls_and_refuse_bad_ones() {
     let (rx, rz) = (vr(&road, "x[1]"), vr(&road, "z[1]"));
     let mut r = started(&road);
     r.set_real(&[rx], &[5.0]).unwrap();
-    r.set_real_input_derivatives(&[rx], &[1], &[20.0]).unwrap();
-    let mut dz = [0.0];
-    r.get_real_output_derivatives(&[rz], &[1], &mut dz).unwrap();
+    r.set_real_input_derivatives(&derivative(rx, 1, 20.0))
+        .unwrap();
+    let mut dz = Derivatives::first(&[rz]);
+    r.get_real_output_derivatives(&mut dz).unwrap();
+    let dz = dz.values;
     let (mut za, mut zb) = ([0.0], [0.0]);
     r.get_real(&[rz], &mut za).unwrap();
     r.do_step(0.0, 1e-4).unwrap();
@@ -178,8 +182,17 @@ fn packaged_units_answer_derivative_calls_and_refuse_bad_ones() {
     let u = vr(&faulty, "u");
     let mut f = started(&faulty);
     let error = f
-        .set_real_input_derivatives(&[u], &[1], &[1.0])
+        .set_real_input_derivatives(&derivative(u, 1, 1.0))
         .unwrap_err()
         .to_string();
     assert!(error.contains("canInterpolateInputs"), "{error}");
+}
+
+/// One derivative: `value` as the `order`-th of `vr`.
+fn derivative(vr: u32, order: i32, value: f64) -> Derivatives {
+    Derivatives {
+        vrs: vec![vr],
+        orders: vec![order],
+        values: vec![value],
+    }
 }

@@ -8,7 +8,7 @@ use std::path::Path;
 use fmi2_schema::ModelDescription;
 use orchestrator::fmu::{FmuError, Status};
 use orchestrator::master::{self, MasterError, Options, Recorder, Summary};
-use orchestrator::slave::{Slave, SlaveState};
+use orchestrator::slave::{Derivatives, Slave, SlaveState};
 use orchestrator::ssp::System;
 
 /// (name, causality, start) of the mock's variables; the index is the value reference.
@@ -266,18 +266,18 @@ impl Slave for Mock {
     fn terminate(&mut self) -> Result<(), FmuError> {
         Ok(())
     }
-    fn set_real_input_derivatives(
-        &mut self,
-        vrs: &[u32],
-        orders: &[i32],
-        values: &[f64],
-    ) -> Result<(), FmuError> {
+    fn set_real_input_derivatives(&mut self, inputs: &Derivatives) -> Result<(), FmuError> {
         const F: &str = "fmi2SetRealInputDerivatives";
         self.derivative_calls
             .fetch_add(1, std::sync::atomic::Ordering::Relaxed);
         if !self.interpolates {
             return Err(self.refuse(F, Status::Error, "canInterpolateInputs = false".into()));
         }
+        let Derivatives {
+            vrs,
+            orders,
+            values,
+        } = inputs;
         for ((&vr, &order), &value) in vrs.iter().zip(orders).zip(values) {
             if vr as usize != U || order != 1 {
                 return Err(self.refuse(F, Status::Error, format!("vr {vr} order {order}")));
@@ -286,12 +286,7 @@ impl Slave for Mock {
         }
         Ok(())
     }
-    fn get_real_output_derivatives(
-        &mut self,
-        vrs: &[u32],
-        orders: &[i32],
-        values: &mut [f64],
-    ) -> Result<(), FmuError> {
+    fn get_real_output_derivatives(&mut self, outputs: &mut Derivatives) -> Result<(), FmuError> {
         const F: &str = "fmi2GetRealOutputDerivatives";
         self.derivative_calls
             .fetch_add(1, std::sync::atomic::Ordering::Relaxed);
@@ -300,7 +295,12 @@ impl Slave for Mock {
         }
         let [a, b, c, d, ..] = self.state.values;
         let x_dot = a * self.v(X) + b * self.v(U);
-        for ((&vr, &order), value) in vrs.iter().zip(orders).zip(values) {
+        let Derivatives {
+            vrs,
+            orders,
+            values,
+        } = outputs;
+        for ((&vr, &order), value) in vrs.iter().zip(orders.iter()).zip(values.iter_mut()) {
             *value = match (vr as usize, order) {
                 (Y, 1) => c * x_dot + d * self.state.du,
                 (X, 1) => x_dot,

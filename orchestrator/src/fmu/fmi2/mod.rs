@@ -21,6 +21,7 @@ use super::instance::{GET_STATES, SET_STATES, STATE_STATES};
 use super::library::check_version;
 use super::version::{CoreCalls, Fmi, Handle, Made, Names};
 use super::{FmiVersion, Fmu, FmuError, Instance, Library, Log, State, Status};
+use crate::slave::Derivatives;
 
 /// FMI 2.0 Co-Simulation, for the import core.
 #[derive(Debug)]
@@ -186,33 +187,24 @@ impl Fmi for Fmi2 {
     /// [`FmuError::NotImplemented`].
     fn set_real_input_derivatives(
         instance: &mut Instance<Self>,
-        vrs: &[u32],
-        orders: &[i32],
-        values: &[f64],
+        inputs: &Derivatives,
     ) -> Result<(), FmuError> {
         let f = instance.raw().functions.set_real_input_derivatives;
         let call = ("fmi2SetRealInputDerivatives", SET_STATES, f);
-        derivatives(instance, call, vrs, orders, values.as_ptr(), values.len())
+        let values = inputs.values.as_ptr();
+        derivatives(instance, call, inputs, values, inputs.values.len())
     }
 
     /// `fmi2GetRealOutputDerivatives`: the `orders[i]`-th time derivative of Real output
     /// `vrs[i]` now. An FMU without the function is [`FmuError::NotImplemented`].
     fn get_real_output_derivatives(
         instance: &mut Instance<Self>,
-        vrs: &[u32],
-        orders: &[i32],
-        values: &mut [f64],
+        outputs: &mut Derivatives,
     ) -> Result<(), FmuError> {
         let f = instance.raw().functions.get_real_output_derivatives;
         let call = ("fmi2GetRealOutputDerivatives", GET_STATES, f);
-        derivatives(
-            instance,
-            call,
-            vrs,
-            orders,
-            values.as_mut_ptr(),
-            values.len(),
-        )
+        let (n, values) = (outputs.values.len(), outputs.values.as_mut_ptr());
+        derivatives(instance, call, outputs, values, n)
     }
 }
 
@@ -224,11 +216,11 @@ type DerivativeCall<P> = unsafe extern "C" fn(Handle, *const u32, usize, *const 
 fn derivatives<P: Copy>(
     instance: &mut Instance<Fmi2>,
     (function, allowed, f): (&'static str, &[State], Option<DerivativeCall<P>>),
-    vrs: &[u32],
-    orders: &[i32],
+    d: &Derivatives,
     values: P,
     n_values: usize,
 ) -> Result<(), FmuError> {
+    let (vrs, orders) = (&d.vrs, &d.orders);
     instance.allow(function, allowed)?;
     instance.lengths(function, vrs.len(), n_values)?;
     instance.lengths(function, vrs.len(), orders.len())?;

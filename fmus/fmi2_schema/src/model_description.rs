@@ -1,75 +1,50 @@
 //! The `<fmiModelDescription>` root and its elements other than variables.
 
-use fmi_schema_common::is_none;
-use serde::{Deserialize, Serialize};
+use fmi_schema_common::elements;
 
 use crate::{DefaultExperiment, LogCategories, ScalarVariable, SchemaError, UnitDefinitions};
 
-/// The root element of `modelDescription.xml`.
-///
-/// Field order is the element order of the FMI 2.0 XSD, which serialization follows.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(rename = "fmiModelDescription")]
-pub struct ModelDescription {
-    /// Always `2.0` for this standard.
-    #[serde(rename = "@fmiVersion")]
-    pub fmi_version: String,
-    /// Model name.
-    #[serde(rename = "@modelName")]
-    pub model_name: String,
-    /// Fingerprint of the model's interface, checked by `fmi2Instantiate`.
-    #[serde(rename = "@guid")]
-    pub guid: String,
-    /// What the model is.
-    #[serde(rename = "@description", default, skip_serializing_if = "is_none")]
-    pub description: Option<String>,
-    /// Author.
-    #[serde(rename = "@author", default, skip_serializing_if = "is_none")]
-    pub author: Option<String>,
-    /// Model version.
-    #[serde(rename = "@version", default, skip_serializing_if = "is_none")]
-    pub version: Option<String>,
-    /// Tool that wrote the FMU.
-    #[serde(rename = "@generationTool", default, skip_serializing_if = "is_none")]
-    pub generation_tool: Option<String>,
-    /// `flat` or `structured` (names like `x[3]`).
-    #[serde(
-        rename = "@variableNamingConvention",
-        default,
-        skip_serializing_if = "is_none"
-    )]
-    pub variable_naming_convention: Option<String>,
-    /// Number of event indicators (model exchange only).
-    #[serde(
-        rename = "@numberOfEventIndicators",
-        default,
-        skip_serializing_if = "is_none"
-    )]
-    pub number_of_event_indicators: Option<u32>,
-    /// Present when the FMU supports model exchange.
-    #[serde(rename = "ModelExchange", default, skip_serializing_if = "is_none")]
-    pub model_exchange: Option<ModelExchange>,
-    /// Present when the FMU supports co-simulation.
-    #[serde(rename = "CoSimulation", default, skip_serializing_if = "is_none")]
-    pub co_simulation: Option<CoSimulation>,
-    /// Units used by the variables.
-    #[serde(rename = "UnitDefinitions", default, skip_serializing_if = "is_none")]
-    pub unit_definitions: Option<UnitDefinitions>,
-    /// Named types; the enumerations' items are read from here.
-    #[serde(rename = "TypeDefinitions", default, skip_serializing_if = "is_none")]
-    pub type_definitions: Option<TypeDefinitions>,
-    /// Log categories that `fmi2SetDebugLogging` accepts.
-    #[serde(rename = "LogCategories", default, skip_serializing_if = "is_none")]
-    pub log_categories: Option<LogCategories>,
-    /// Suggested experiment.
-    #[serde(rename = "DefaultExperiment", default, skip_serializing_if = "is_none")]
-    pub default_experiment: Option<DefaultExperiment>,
-    /// The variables, in value-reference-independent order; `ModelStructure` indices point here.
-    #[serde(rename = "ModelVariables")]
-    pub model_variables: ModelVariables,
-    /// Outputs, derivatives and initial unknowns with their dependencies.
-    #[serde(rename = "ModelStructure")]
-    pub model_structure: ModelStructure,
+elements! {
+    /// The root element of `modelDescription.xml`.
+    ///
+    /// Field order is the element order of the FMI 2.0 XSD, which serialization follows.
+    #[serde(rename = "fmiModelDescription")]
+    pub struct ModelDescription {
+        /// Always `2.0` for this standard.
+        attr fmi_version: String = "@fmiVersion",
+        /// Model name.
+        attr model_name: String = "@modelName",
+        /// Fingerprint of the model's interface, checked by `fmi2Instantiate`.
+        attr guid: String = "@guid",
+        /// What the model is.
+        opt_attr description: String = "@description",
+        /// Author.
+        opt_attr author: String = "@author",
+        /// Model version.
+        opt_attr version: String = "@version",
+        /// Tool that wrote the FMU.
+        opt_attr generation_tool: String = "@generationTool",
+        /// `flat` or `structured` (names like `x[3]`).
+        opt_attr variable_naming_convention: String = "@variableNamingConvention",
+        /// Number of event indicators (model exchange only).
+        opt_attr number_of_event_indicators: u32 = "@numberOfEventIndicators",
+        /// Present when the FMU supports model exchange.
+        opt model_exchange: ModelExchange = "ModelExchange",
+        /// Present when the FMU supports co-simulation.
+        opt co_simulation: CoSimulation = "CoSimulation",
+        /// Units used by the variables.
+        opt unit_definitions: UnitDefinitions = "UnitDefinitions",
+        /// Named types; the enumerations' items are read from here.
+        opt type_definitions: TypeDefinitions = "TypeDefinitions",
+        /// Log categories that `fmi2SetDebugLogging` accepts.
+        opt log_categories: LogCategories = "LogCategories",
+        /// Suggested experiment.
+        opt default_experiment: DefaultExperiment = "DefaultExperiment",
+        /// The variables, in value-reference-independent order; `ModelStructure` indices point here.
+        child model_variables: ModelVariables = "ModelVariables",
+        /// Outputs, derivatives and initial unknowns with their dependencies.
+        child model_structure: ModelStructure = "ModelStructure",
+    }
 }
 
 impl ModelDescription {
@@ -108,170 +83,96 @@ impl ModelDescription {
     }
 }
 
-/// `<TypeDefinitions>`.
-#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
-pub struct TypeDefinitions {
-    /// The named types.
-    #[serde(rename = "SimpleType", default)]
-    pub types: Vec<SimpleType>,
-}
+elements! {
+    /// `<TypeDefinitions>`.
+    pub struct TypeDefinitions {
+        /// The named types.
+        list types: SimpleType = "SimpleType",
+    }
 
-/// `<SimpleType>`: a named type; only enumerations are read beyond the name.
-#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
-pub struct SimpleType {
-    /// The name variables refer to with `declaredType`.
-    #[serde(rename = "@name")]
-    pub name: String,
-    /// `<Enumeration>` with its items.
-    #[serde(rename = "Enumeration", default, skip_serializing_if = "is_none")]
-    pub enumeration: Option<EnumerationDefinition>,
-}
+    /// `<SimpleType>`: a named type; only enumerations are read beyond the name.
+    pub struct SimpleType {
+        /// The name variables refer to with `declaredType`.
+        attr name: String = "@name",
+        /// `<Enumeration>` with its items.
+        opt enumeration: EnumerationDefinition = "Enumeration",
+    }
 
-/// The `<Enumeration>` of a type definition.
-#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
-pub struct EnumerationDefinition {
-    /// The items in document order.
-    #[serde(rename = "Item", default)]
-    pub items: Vec<EnumerationItem>,
-}
+    /// The `<Enumeration>` of a type definition.
+    pub struct EnumerationDefinition {
+        /// The items in document order.
+        list items: EnumerationItem = "Item",
+    }
 
-/// `<Item name=… value=…>` of an enumeration.
-#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
-pub struct EnumerationItem {
-    /// The item name (what SSP's `ssv:Enumeration value=` holds).
-    #[serde(rename = "@name")]
-    pub name: String,
-    /// The integer exchanged through `fmi2GetInteger`/`fmi2SetInteger`.
-    #[serde(rename = "@value")]
-    pub value: i32,
-    /// What the item means.
-    #[serde(rename = "@description", default, skip_serializing_if = "is_none")]
-    pub description: Option<String>,
-}
+    /// `<Item name=… value=…>` of an enumeration.
+    pub struct EnumerationItem {
+        /// The item name (what SSP's `ssv:Enumeration value=` holds).
+        attr name: String = "@name",
+        /// The integer exchanged through `fmi2GetInteger`/`fmi2SetInteger`.
+        attr value: i32 = "@value",
+        /// What the item means.
+        opt_attr description: String = "@description",
+    }
 
-/// `<ModelExchange>`: read only so that its presence is known.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct ModelExchange {
-    /// Name of the shared library without extension.
-    #[serde(rename = "@modelIdentifier")]
-    pub model_identifier: String,
-}
+    /// `<ModelExchange>`: read only so that its presence is known.
+    pub struct ModelExchange {
+        /// Name of the shared library without extension.
+        attr model_identifier: String = "@modelIdentifier",
+    }
 
-/// `<CoSimulation>` and its capability flags.
-#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
-pub struct CoSimulation {
-    /// Name of the shared library without extension (`binaries/linux64/<id>.so`).
-    #[serde(rename = "@modelIdentifier")]
-    pub model_identifier: String,
-    /// The FMU needs an external tool.
-    #[serde(
-        rename = "@needsExecutionTool",
-        default,
-        skip_serializing_if = "is_none"
-    )]
-    pub needs_execution_tool: Option<bool>,
-    /// The communication step may change from step to step.
-    #[serde(
-        rename = "@canHandleVariableCommunicationStepSize",
-        default,
-        skip_serializing_if = "is_none"
-    )]
-    pub can_handle_variable_communication_step_size: Option<bool>,
-    /// `fmi2SetRealInputDerivatives` is supported.
-    #[serde(
-        rename = "@canInterpolateInputs",
-        default,
-        skip_serializing_if = "is_none"
-    )]
-    pub can_interpolate_inputs: Option<bool>,
-    /// Highest order of `fmi2GetRealOutputDerivatives`.
-    #[serde(
-        rename = "@maxOutputDerivativeOrder",
-        default,
-        skip_serializing_if = "is_none"
-    )]
-    pub max_output_derivative_order: Option<u32>,
-    /// Asynchronous `fmi2DoStep` (the standard's spelling).
-    #[serde(
-        rename = "@canRunAsynchronuously",
-        default,
-        skip_serializing_if = "is_none"
-    )]
-    pub can_run_asynchronuously: Option<bool>,
-    /// Only one instance per process.
-    #[serde(
-        rename = "@canBeInstantiatedOnlyOncePerProcess",
-        default,
-        skip_serializing_if = "is_none"
-    )]
-    pub can_be_instantiated_only_once_per_process: Option<bool>,
-    /// The FMU ignores the memory callbacks.
-    #[serde(
-        rename = "@canNotUseMemoryManagementFunctions",
-        default,
-        skip_serializing_if = "is_none"
-    )]
-    pub can_not_use_memory_management_functions: Option<bool>,
-    /// `fmi2GetFMUstate`/`fmi2SetFMUstate` are supported.
-    #[serde(
-        rename = "@canGetAndSetFMUstate",
-        default,
-        skip_serializing_if = "is_none"
-    )]
-    pub can_get_and_set_fmu_state: Option<bool>,
-    /// FMU state serialization is supported.
-    #[serde(
-        rename = "@canSerializeFMUstate",
-        default,
-        skip_serializing_if = "is_none"
-    )]
-    pub can_serialize_fmu_state: Option<bool>,
-    /// `fmi2GetDirectionalDerivative` is supported.
-    #[serde(
-        rename = "@providesDirectionalDerivative",
-        default,
-        skip_serializing_if = "is_none"
-    )]
-    pub provides_directional_derivative: Option<bool>,
-}
+    /// `<CoSimulation>` and its capability flags.
+    pub struct CoSimulation {
+        /// Name of the shared library without extension (`binaries/linux64/<id>.so`).
+        attr model_identifier: String = "@modelIdentifier",
+        /// The FMU needs an external tool.
+        opt_attr needs_execution_tool: bool = "@needsExecutionTool",
+        /// The communication step may change from step to step.
+        opt_attr can_handle_variable_communication_step_size: bool = "@canHandleVariableCommunicationStepSize",
+        /// `fmi2SetRealInputDerivatives` is supported.
+        opt_attr can_interpolate_inputs: bool = "@canInterpolateInputs",
+        /// Highest order of `fmi2GetRealOutputDerivatives`.
+        opt_attr max_output_derivative_order: u32 = "@maxOutputDerivativeOrder",
+        /// Asynchronous `fmi2DoStep` (the standard's spelling).
+        opt_attr can_run_asynchronuously: bool = "@canRunAsynchronuously",
+        /// Only one instance per process.
+        opt_attr can_be_instantiated_only_once_per_process: bool = "@canBeInstantiatedOnlyOncePerProcess",
+        /// The FMU ignores the memory callbacks.
+        opt_attr can_not_use_memory_management_functions: bool = "@canNotUseMemoryManagementFunctions",
+        /// `fmi2GetFMUstate`/`fmi2SetFMUstate` are supported.
+        opt_attr can_get_and_set_fmu_state: bool = "@canGetAndSetFMUstate",
+        /// FMU state serialization is supported.
+        opt_attr can_serialize_fmu_state: bool = "@canSerializeFMUstate",
+        /// `fmi2GetDirectionalDerivative` is supported.
+        opt_attr provides_directional_derivative: bool = "@providesDirectionalDerivative",
+    }
 
-/// `<ModelVariables>`.
-#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
-pub struct ModelVariables {
-    /// The variables in document order.
-    #[serde(rename = "ScalarVariable", default)]
-    pub variables: Vec<ScalarVariable>,
-}
+    /// `<ModelVariables>`.
+    pub struct ModelVariables {
+        /// The variables in document order.
+        list variables: ScalarVariable = "ScalarVariable",
+    }
 
-/// `<ModelStructure>`.
-#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
-pub struct ModelStructure {
-    /// Every variable with causality `output`.
-    #[serde(rename = "Outputs", default, skip_serializing_if = "is_none")]
-    pub outputs: Option<Unknowns>,
-    /// State derivatives (model exchange).
-    #[serde(rename = "Derivatives", default, skip_serializing_if = "is_none")]
-    pub derivatives: Option<Unknowns>,
-    /// Variables computed during initialization.
-    #[serde(rename = "InitialUnknowns", default, skip_serializing_if = "is_none")]
-    pub initial_unknowns: Option<Unknowns>,
-}
+    /// `<ModelStructure>`.
+    pub struct ModelStructure {
+        /// Every variable with causality `output`.
+        opt outputs: Unknowns = "Outputs",
+        /// State derivatives (model exchange).
+        opt derivatives: Unknowns = "Derivatives",
+        /// Variables computed during initialization.
+        opt initial_unknowns: Unknowns = "InitialUnknowns",
+    }
 
-/// A list of `<Unknown>`.
-#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
-pub struct Unknowns {
-    /// The unknowns.
-    #[serde(rename = "Unknown", default)]
-    pub unknowns: Vec<Unknown>,
-}
+    /// A list of `<Unknown>`.
+    pub struct Unknowns {
+        /// The unknowns.
+        list unknowns: Unknown = "Unknown",
+    }
 
-/// `<Unknown>`: a variable (1-based index into `ModelVariables`) and what it depends on.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct Unknown {
-    /// 1-based index into `ModelVariables`.
-    #[serde(rename = "@index")]
-    pub index: u32,
-    /// Space-separated 1-based indices; absent means "depends on all knowns".
-    #[serde(rename = "@dependencies", default, skip_serializing_if = "is_none")]
-    pub dependencies: Option<String>,
+    /// `<Unknown>`: a variable (1-based index into `ModelVariables`) and what it depends on.
+    pub struct Unknown {
+        /// 1-based index into `ModelVariables`.
+        attr index: u32 = "@index",
+        /// Space-separated 1-based indices; absent means "depends on all knowns".
+        opt_attr dependencies: String = "@dependencies",
+    }
 }

@@ -1,6 +1,6 @@
 //! `ScalarVariable` and its typed child element (FMI 2.0 section 2.2.7).
 
-use fmi_schema_common::is_none;
+use fmi_schema_common::elements;
 use serde::{Deserialize, Serialize};
 
 use crate::{Initial, Variability};
@@ -35,42 +35,32 @@ fmi_schema_common::xml_names! {
     }
 }
 
-/// One `<ScalarVariable>`. Exactly one of the typed children is present.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct ScalarVariable {
-    /// Unique name, e.g. `x[3]`.
-    #[serde(rename = "@name")]
-    pub name: String,
-    /// Handle used in the `fmi2Get*`/`fmi2Set*` calls.
-    #[serde(rename = "@valueReference")]
-    pub value_reference: u32,
-    /// Human-readable description.
-    #[serde(rename = "@description", default, skip_serializing_if = "is_none")]
-    pub description: Option<String>,
-    /// Causality; `local` when absent.
-    #[serde(rename = "@causality", default, skip_serializing_if = "is_none")]
-    pub causality: Option<Causality>,
-    /// Variability; `continuous` when absent.
-    #[serde(rename = "@variability", default, skip_serializing_if = "is_none")]
-    pub variability: Option<Variability>,
-    /// Initial; its default depends on causality and variability.
-    #[serde(rename = "@initial", default, skip_serializing_if = "is_none")]
-    pub initial: Option<Initial>,
-    /// `<Real>` child.
-    #[serde(rename = "Real", default, skip_serializing_if = "is_none")]
-    pub real: Option<RealType>,
-    /// `<Integer>` child.
-    #[serde(rename = "Integer", default, skip_serializing_if = "is_none")]
-    pub integer: Option<IntegerType>,
-    /// `<Boolean>` child.
-    #[serde(rename = "Boolean", default, skip_serializing_if = "is_none")]
-    pub boolean: Option<BooleanType>,
-    /// `<String>` child.
-    #[serde(rename = "String", default, skip_serializing_if = "is_none")]
-    pub string: Option<StringType>,
-    /// `<Enumeration>` child.
-    #[serde(rename = "Enumeration", default, skip_serializing_if = "is_none")]
-    pub enumeration: Option<EnumerationType>,
+elements! {
+    /// One `<ScalarVariable>`. Exactly one of the typed children is present.
+    pub struct ScalarVariable {
+        /// Unique name, e.g. `x[3]`.
+        attr name: String = "@name",
+        /// Handle used in the `fmi2Get*`/`fmi2Set*` calls.
+        attr value_reference: u32 = "@valueReference",
+        /// Human-readable description.
+        opt_attr description: String = "@description",
+        /// Causality; `local` when absent.
+        opt_attr causality: Causality = "@causality",
+        /// Variability; `continuous` when absent.
+        opt_attr variability: Variability = "@variability",
+        /// Initial; its default depends on causality and variability.
+        opt_attr initial: Initial = "@initial",
+        /// `<Real>` child.
+        opt real: RealType = "Real",
+        /// `<Integer>` child.
+        opt integer: IntegerType = "Integer",
+        /// `<Boolean>` child.
+        opt boolean: BooleanType = "Boolean",
+        /// `<String>` child.
+        opt string: StringType = "String",
+        /// `<Enumeration>` child.
+        opt enumeration: EnumerationType = "Enumeration",
+    }
 }
 
 /// The FMI base type of a variable, which selects the `fmi2Get*`/`fmi2Set*` family.
@@ -183,78 +173,58 @@ pub fn default_initial(causality: Causality, variability: Variability) -> Option
     }
 }
 
-/// `<Real>` attributes.
-#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
-pub struct RealType {
-    /// Name of a type definition.
-    #[serde(rename = "@declaredType", default, skip_serializing_if = "is_none")]
-    pub declared_type: Option<String>,
-    /// Physical quantity.
-    #[serde(rename = "@quantity", default, skip_serializing_if = "is_none")]
-    pub quantity: Option<String>,
-    /// Unit, one of `UnitDefinitions`.
-    #[serde(rename = "@unit", default, skip_serializing_if = "is_none")]
-    pub unit: Option<String>,
-    /// Lower bound.
-    #[serde(rename = "@min", default, skip_serializing_if = "is_none")]
-    pub min: Option<f64>,
-    /// Upper bound.
-    #[serde(rename = "@max", default, skip_serializing_if = "is_none")]
-    pub max: Option<f64>,
-    /// Start value.
-    #[serde(rename = "@start", default, skip_serializing_if = "is_none")]
-    pub start: Option<f64>,
-    /// Index (1-based) of the state whose derivative this is.
-    #[serde(rename = "@derivative", default, skip_serializing_if = "is_none")]
-    pub derivative: Option<u32>,
-}
+elements! {
+    /// `<Real>` attributes.
+    pub struct RealType {
+        /// Name of a type definition.
+        opt_attr declared_type: String = "@declaredType",
+        /// Physical quantity.
+        opt_attr quantity: String = "@quantity",
+        /// Unit, one of `UnitDefinitions`.
+        opt_attr unit: String = "@unit",
+        /// Lower bound.
+        opt_attr min: f64 = "@min",
+        /// Upper bound.
+        opt_attr max: f64 = "@max",
+        /// Start value.
+        opt_attr start: f64 = "@start",
+        /// Index (1-based) of the state whose derivative this is.
+        opt_attr derivative: u32 = "@derivative",
+    }
 
-/// `<Integer>` attributes.
-#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
-pub struct IntegerType {
-    /// Name of a type definition.
-    #[serde(rename = "@declaredType", default, skip_serializing_if = "is_none")]
-    pub declared_type: Option<String>,
-    /// Lower bound.
-    #[serde(rename = "@min", default, skip_serializing_if = "is_none")]
-    pub min: Option<i32>,
-    /// Upper bound.
-    #[serde(rename = "@max", default, skip_serializing_if = "is_none")]
-    pub max: Option<i32>,
-    /// Start value.
-    #[serde(rename = "@start", default, skip_serializing_if = "is_none")]
-    pub start: Option<i32>,
-}
+    /// `<Integer>` attributes.
+    pub struct IntegerType {
+        /// Name of a type definition.
+        opt_attr declared_type: String = "@declaredType",
+        /// Lower bound.
+        opt_attr min: i32 = "@min",
+        /// Upper bound.
+        opt_attr max: i32 = "@max",
+        /// Start value.
+        opt_attr start: i32 = "@start",
+    }
 
-/// `<Boolean>` attributes.
-#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
-pub struct BooleanType {
-    /// Name of a type definition.
-    #[serde(rename = "@declaredType", default, skip_serializing_if = "is_none")]
-    pub declared_type: Option<String>,
-    /// Start value.
-    #[serde(rename = "@start", default, skip_serializing_if = "is_none")]
-    pub start: Option<bool>,
-}
+    /// `<Boolean>` attributes.
+    pub struct BooleanType {
+        /// Name of a type definition.
+        opt_attr declared_type: String = "@declaredType",
+        /// Start value.
+        opt_attr start: bool = "@start",
+    }
 
-/// `<String>` attributes.
-#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
-pub struct StringType {
-    /// Name of a type definition.
-    #[serde(rename = "@declaredType", default, skip_serializing_if = "is_none")]
-    pub declared_type: Option<String>,
-    /// Start value.
-    #[serde(rename = "@start", default, skip_serializing_if = "is_none")]
-    pub start: Option<String>,
-}
+    /// `<String>` attributes.
+    pub struct StringType {
+        /// Name of a type definition.
+        opt_attr declared_type: String = "@declaredType",
+        /// Start value.
+        opt_attr start: String = "@start",
+    }
 
-/// `<Enumeration>` attributes (values are exchanged as `fmi2Integer`).
-#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
-pub struct EnumerationType {
-    /// Name of the enumeration type definition (required by the standard).
-    #[serde(rename = "@declaredType", default)]
-    pub declared_type: String,
-    /// Start value.
-    #[serde(rename = "@start", default, skip_serializing_if = "is_none")]
-    pub start: Option<i32>,
+    /// `<Enumeration>` attributes (values are exchanged as `fmi2Integer`).
+    pub struct EnumerationType {
+        /// Name of the enumeration type definition (required by the standard).
+        default_attr declared_type: String = "@declaredType",
+        /// Start value.
+        opt_attr start: i32 = "@start",
+    }
 }

@@ -16,7 +16,7 @@ mod checks;
 mod problems;
 mod types;
 
-use fmi_schema_common::is_none;
+use fmi_schema_common::elements;
 use serde::{Deserialize, Serialize};
 
 pub use problems::{Problem, ProblemKind};
@@ -43,70 +43,43 @@ pub enum SchemaError {
     Write(#[from] quick_xml::SeError),
 }
 
-/// The root element of an FMI 3.0 `modelDescription.xml`; field order is the XSD's.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(rename = "fmiModelDescription")]
-pub struct ModelDescription {
-    /// `3.0` (or `3.0.x`).
-    #[serde(rename = "@fmiVersion")]
-    pub fmi_version: String,
-    /// Model name.
-    #[serde(rename = "@modelName")]
-    pub model_name: String,
-    /// Fingerprint of the interface, checked by `fmi3Instantiate*`.
-    #[serde(rename = "@instantiationToken")]
-    pub instantiation_token: String,
-    /// What the model is.
-    #[serde(rename = "@description", default, skip_serializing_if = "is_none")]
-    pub description: Option<String>,
-    /// Model version.
-    #[serde(rename = "@version", default, skip_serializing_if = "is_none")]
-    pub version: Option<String>,
-    /// Tool that wrote the FMU.
-    #[serde(rename = "@generationTool", default, skip_serializing_if = "is_none")]
-    pub generation_tool: Option<String>,
-    /// `flat` or `structured` (names like `x[3]`).
-    #[serde(
-        rename = "@variableNamingConvention",
-        default,
-        skip_serializing_if = "is_none"
-    )]
-    pub variable_naming_convention: Option<String>,
-    /// Present when the FMU supports Model Exchange.
-    #[serde(rename = "ModelExchange", default, skip_serializing_if = "is_none")]
-    pub model_exchange: Option<Interface>,
-    /// Present when the FMU supports Co-Simulation.
-    #[serde(rename = "CoSimulation", default, skip_serializing_if = "is_none")]
-    pub co_simulation: Option<CoSimulation>,
-    /// Present when the FMU supports Scheduled Execution.
-    #[serde(
-        rename = "ScheduledExecution",
-        default,
-        skip_serializing_if = "is_none"
-    )]
-    pub scheduled_execution: Option<Interface>,
-    /// Units used by the variables.
-    #[serde(rename = "UnitDefinitions", default, skip_serializing_if = "is_none")]
-    pub unit_definitions: Option<UnitDefinitions>,
-    /// Named types; enumerations carry their items.
-    #[serde(
-        rename = "TypeDefinitions",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
-    pub type_definitions: Option<TypeDefinitions>,
-    /// Log categories that `fmi3SetDebugLogging` accepts.
-    #[serde(rename = "LogCategories", default, skip_serializing_if = "is_none")]
-    pub log_categories: Option<LogCategories>,
-    /// Suggested experiment.
-    #[serde(rename = "DefaultExperiment", default, skip_serializing_if = "is_none")]
-    pub default_experiment: Option<DefaultExperiment>,
-    /// The variables.
-    #[serde(rename = "ModelVariables")]
-    pub model_variables: ModelVariables,
-    /// Outputs and initial unknowns.
-    #[serde(rename = "ModelStructure")]
-    pub model_structure: ModelStructure,
+elements! {
+    /// The root element of an FMI 3.0 `modelDescription.xml`; field order is the XSD's.
+    #[serde(rename = "fmiModelDescription")]
+    pub struct ModelDescription {
+        /// `3.0` (or `3.0.x`).
+        attr fmi_version: String = "@fmiVersion",
+        /// Model name.
+        attr model_name: String = "@modelName",
+        /// Fingerprint of the interface, checked by `fmi3Instantiate*`.
+        attr instantiation_token: String = "@instantiationToken",
+        /// What the model is.
+        opt_attr description: String = "@description",
+        /// Model version.
+        opt_attr version: String = "@version",
+        /// Tool that wrote the FMU.
+        opt_attr generation_tool: String = "@generationTool",
+        /// `flat` or `structured` (names like `x[3]`).
+        opt_attr variable_naming_convention: String = "@variableNamingConvention",
+        /// Present when the FMU supports Model Exchange.
+        opt model_exchange: Interface = "ModelExchange",
+        /// Present when the FMU supports Co-Simulation.
+        opt co_simulation: CoSimulation = "CoSimulation",
+        /// Present when the FMU supports Scheduled Execution.
+        opt scheduled_execution: Interface = "ScheduledExecution",
+        /// Units used by the variables.
+        opt unit_definitions: UnitDefinitions = "UnitDefinitions",
+        /// Named types; enumerations carry their items.
+        opt type_definitions: TypeDefinitions = "TypeDefinitions",
+        /// Log categories that `fmi3SetDebugLogging` accepts.
+        opt log_categories: LogCategories = "LogCategories",
+        /// Suggested experiment.
+        opt default_experiment: DefaultExperiment = "DefaultExperiment",
+        /// The variables.
+        child model_variables: ModelVariables = "ModelVariables",
+        /// Outputs and initial unknowns.
+        child model_structure: ModelStructure = "ModelStructure",
+    }
 }
 
 impl ModelDescription {
@@ -183,115 +156,50 @@ impl ModelDescription {
     }
 }
 
-/// `<ModelExchange>` / `<ScheduledExecution>`: read only so that their presence is known.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct Interface {
-    /// Name of the shared library without extension.
-    #[serde(rename = "@modelIdentifier")]
-    pub model_identifier: String,
-}
+elements! {
+    /// `<ModelExchange>` / `<ScheduledExecution>`: read only so that their presence is known.
+    pub struct Interface {
+        /// Name of the shared library without extension.
+        attr model_identifier: String = "@modelIdentifier",
+    }
 
-/// `<CoSimulation>` and the FMI 3.0 capability flags this product writes or reads.
-#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
-pub struct CoSimulation {
-    /// Name of the shared library (`binaries/x86_64-linux/<id>.so`).
-    #[serde(rename = "@modelIdentifier")]
-    pub model_identifier: String,
-    /// Needs an external tool.
-    #[serde(
-        rename = "@needsExecutionTool",
-        default,
-        skip_serializing_if = "is_none"
-    )]
-    pub needs_execution_tool: Option<bool>,
-    /// At most one instance per process.
-    #[serde(
-        rename = "@canBeInstantiatedOnlyOncePerProcess",
-        default,
-        skip_serializing_if = "is_none"
-    )]
-    pub can_be_instantiated_only_once_per_process: Option<bool>,
-    /// `fmi3GetFMUState`/`fmi3SetFMUState` work.
-    #[serde(
-        rename = "@canGetAndSetFMUState",
-        default,
-        skip_serializing_if = "is_none"
-    )]
-    pub can_get_and_set_fmu_state: Option<bool>,
-    /// `fmi3SerializeFMUState` works.
-    #[serde(
-        rename = "@canSerializeFMUState",
-        default,
-        skip_serializing_if = "is_none"
-    )]
-    pub can_serialize_fmu_state: Option<bool>,
-    /// `fmi3GetDirectionalDerivative` works.
-    #[serde(
-        rename = "@providesDirectionalDerivatives",
-        default,
-        skip_serializing_if = "is_none"
-    )]
-    pub provides_directional_derivatives: Option<bool>,
-    /// `fmi3GetAdjointDerivative` works.
-    #[serde(
-        rename = "@providesAdjointDerivatives",
-        default,
-        skip_serializing_if = "is_none"
-    )]
-    pub provides_adjoint_derivatives: Option<bool>,
-    /// `fmi3GetVariableDependencies` works.
-    #[serde(
-        rename = "@providesPerElementDependencies",
-        default,
-        skip_serializing_if = "is_none"
-    )]
-    pub provides_per_element_dependencies: Option<bool>,
-    /// The step size may change between steps.
-    #[serde(
-        rename = "@canHandleVariableCommunicationStepSize",
-        default,
-        skip_serializing_if = "is_none"
-    )]
-    pub can_handle_variable_communication_step_size: Option<bool>,
-    /// Highest order of `fmi3GetOutputDerivatives`.
-    #[serde(
-        rename = "@maxOutputDerivativeOrder",
-        default,
-        skip_serializing_if = "is_none"
-    )]
-    pub max_output_derivative_order: Option<u32>,
-    /// The intermediate-update callback is called.
-    #[serde(
-        rename = "@providesIntermediateUpdate",
-        default,
-        skip_serializing_if = "is_none"
-    )]
-    pub provides_intermediate_update: Option<bool>,
-    /// `fmi3DoStep` may return early.
-    #[serde(
-        rename = "@mightReturnEarlyFromDoStep",
-        default,
-        skip_serializing_if = "is_none"
-    )]
-    pub might_return_early_from_do_step: Option<bool>,
-    /// The FMU has an event mode.
-    #[serde(rename = "@hasEventMode", default, skip_serializing_if = "is_none")]
-    pub has_event_mode: Option<bool>,
-    /// `fmi3EvaluateDiscreteStates` works.
-    #[serde(
-        rename = "@providesEvaluateDiscreteStates",
-        default,
-        skip_serializing_if = "is_none"
-    )]
-    pub provides_evaluate_discrete_states: Option<bool>,
-}
+    /// `<CoSimulation>` and the FMI 3.0 capability flags this product writes or reads.
+    pub struct CoSimulation {
+        /// Name of the shared library (`binaries/x86_64-linux/<id>.so`).
+        attr model_identifier: String = "@modelIdentifier",
+        /// Needs an external tool.
+        opt_attr needs_execution_tool: bool = "@needsExecutionTool",
+        /// At most one instance per process.
+        opt_attr can_be_instantiated_only_once_per_process: bool = "@canBeInstantiatedOnlyOncePerProcess",
+        /// `fmi3GetFMUState`/`fmi3SetFMUState` work.
+        opt_attr can_get_and_set_fmu_state: bool = "@canGetAndSetFMUState",
+        /// `fmi3SerializeFMUState` works.
+        opt_attr can_serialize_fmu_state: bool = "@canSerializeFMUState",
+        /// `fmi3GetDirectionalDerivative` works.
+        opt_attr provides_directional_derivatives: bool = "@providesDirectionalDerivatives",
+        /// `fmi3GetAdjointDerivative` works.
+        opt_attr provides_adjoint_derivatives: bool = "@providesAdjointDerivatives",
+        /// `fmi3GetVariableDependencies` works.
+        opt_attr provides_per_element_dependencies: bool = "@providesPerElementDependencies",
+        /// The step size may change between steps.
+        opt_attr can_handle_variable_communication_step_size: bool = "@canHandleVariableCommunicationStepSize",
+        /// Highest order of `fmi3GetOutputDerivatives`.
+        opt_attr max_output_derivative_order: u32 = "@maxOutputDerivativeOrder",
+        /// The intermediate-update callback is called.
+        opt_attr provides_intermediate_update: bool = "@providesIntermediateUpdate",
+        /// `fmi3DoStep` may return early.
+        opt_attr might_return_early_from_do_step: bool = "@mightReturnEarlyFromDoStep",
+        /// The FMU has an event mode.
+        opt_attr has_event_mode: bool = "@hasEventMode",
+        /// `fmi3EvaluateDiscreteStates` works.
+        opt_attr provides_evaluate_discrete_states: bool = "@providesEvaluateDiscreteStates",
+    }
 
-/// `<ModelVariables>`: one element per variable, named by its type.
-#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
-pub struct ModelVariables {
-    /// The variables in document order.
-    #[serde(rename = "$value", default)]
-    pub variables: Vec<Variable>,
+    /// `<ModelVariables>`: one element per variable, named by its type.
+    pub struct ModelVariables {
+        /// The variables in document order.
+        list variables: Variable = "$value",
+    }
 }
 
 /// One variable; the element name is its type.
@@ -359,49 +267,37 @@ impl Variable {
     }
 }
 
-/// The attributes of a variable element (those of every type, plus `unit` and `start`).
-#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
-pub struct Attributes {
-    /// Name, `x[3]` for the elements of this product's arrays.
-    #[serde(rename = "@name")]
-    pub name: String,
-    /// Value reference.
-    #[serde(rename = "@valueReference")]
-    pub value_reference: u32,
-    /// Description.
-    #[serde(rename = "@description", default, skip_serializing_if = "is_none")]
-    pub description: Option<String>,
-    /// Causality (FMI 3.0 default: `local`).
-    #[serde(rename = "@causality", default, skip_serializing_if = "is_none")]
-    pub causality: Option<Causality>,
-    /// Variability (default `continuous` for floats, `discrete` otherwise).
-    #[serde(rename = "@variability", default, skip_serializing_if = "is_none")]
-    pub variability: Option<Variability>,
-    /// Initial.
-    #[serde(rename = "@initial", default, skip_serializing_if = "is_none")]
-    pub initial: Option<Initial>,
-    /// Unit (floats only).
-    #[serde(rename = "@unit", default, skip_serializing_if = "is_none")]
-    pub unit: Option<String>,
-    /// Lower bound as written (numeric types).
-    #[serde(rename = "@min", default, skip_serializing_if = "is_none")]
-    pub min: Option<String>,
-    /// Upper bound as written (numeric types).
-    #[serde(rename = "@max", default, skip_serializing_if = "is_none")]
-    pub max: Option<String>,
-    /// Start value as written (space-separated for an array; String and Binary variables
-    /// write theirs as `<Start>` elements instead).
-    #[serde(rename = "@start", default, skip_serializing_if = "is_none")]
-    pub start: Option<String>,
-    /// The named type (`<EnumerationType>` …) of an Enumeration or other variable.
-    #[serde(rename = "@declaredType", default, skip_serializing_if = "is_none")]
-    pub declared_type: Option<String>,
-    /// The array dimensions, outermost first; none for a scalar.
-    #[serde(rename = "Dimension", default, skip_serializing_if = "Vec::is_empty")]
-    pub dimensions: Vec<Dimension>,
-    /// `<Start value=…>` of a String or Binary variable (one per element).
-    #[serde(rename = "Start", default, skip_serializing_if = "Vec::is_empty")]
-    pub start_values: Vec<StartValue>,
+elements! {
+    /// The attributes of a variable element (those of every type, plus `unit` and `start`).
+    pub struct Attributes {
+        /// Name, `x[3]` for the elements of this product's arrays.
+        attr name: String = "@name",
+        /// Value reference.
+        attr value_reference: u32 = "@valueReference",
+        /// Description.
+        opt_attr description: String = "@description",
+        /// Causality (FMI 3.0 default: `local`).
+        opt_attr causality: Causality = "@causality",
+        /// Variability (default `continuous` for floats, `discrete` otherwise).
+        opt_attr variability: Variability = "@variability",
+        /// Initial.
+        opt_attr initial: Initial = "@initial",
+        /// Unit (floats only).
+        opt_attr unit: String = "@unit",
+        /// Lower bound as written (numeric types).
+        opt_attr min: String = "@min",
+        /// Upper bound as written (numeric types).
+        opt_attr max: String = "@max",
+        /// Start value as written (space-separated for an array; String and Binary variables
+        /// write theirs as `<Start>` elements instead).
+        opt_attr start: String = "@start",
+        /// The named type (`<EnumerationType>` …) of an Enumeration or other variable.
+        opt_attr declared_type: String = "@declaredType",
+        /// The array dimensions, outermost first; none for a scalar.
+        opt_list dimensions: Dimension = "Dimension",
+        /// `<Start value=…>` of a String or Binary variable (one per element).
+        opt_list start_values: StartValue = "Start",
+    }
 }
 
 impl Attributes {
@@ -467,12 +363,12 @@ impl Variable {
     }
 }
 
-/// `<ModelStructure>`: its entries in document order.
-#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
-pub struct ModelStructure {
-    /// `<Output>`, `<InitialUnknown>` … elements.
-    #[serde(rename = "$value", default)]
-    pub entries: Vec<StructureEntry>,
+elements! {
+    /// `<ModelStructure>`: its entries in document order.
+    pub struct ModelStructure {
+        /// `<Output>`, `<InitialUnknown>` … elements.
+        list entries: StructureEntry = "$value",
+    }
 }
 
 /// One entry of `<ModelStructure>`.
@@ -486,13 +382,12 @@ pub enum StructureEntry {
     EventIndicator(Unknown),
 }
 
-/// An unknown of the model structure and what it depends on.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct Unknown {
-    /// Value reference of the unknown.
-    #[serde(rename = "@valueReference")]
-    pub value_reference: u32,
-    /// Value references it depends on (space separated); absent means "on every known".
-    #[serde(rename = "@dependencies", default, skip_serializing_if = "is_none")]
-    pub dependencies: Option<String>,
+elements! {
+    /// An unknown of the model structure and what it depends on.
+    pub struct Unknown {
+        /// Value reference of the unknown.
+        attr value_reference: u32 = "@valueReference",
+        /// Value references it depends on (space separated); absent means "on every known".
+        opt_attr dependencies: String = "@dependencies",
+    }
 }

@@ -2,38 +2,30 @@
 //! `<Dimension>`s, the `<Start>` elements of String and Binary variables and the named types
 //! of `<TypeDefinitions>` (an enumeration's items by name and value).
 
+use fmi_schema_common::elements;
 use serde::{Deserialize, Serialize};
 
-/// `<Dimension>`: a fixed size (`start`) or the value reference of the structural
-/// parameter (or constant) that holds it.
-#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
-pub struct Dimension {
-    /// Fixed size.
-    #[serde(rename = "@start", default, skip_serializing_if = "Option::is_none")]
-    pub start: Option<u64>,
-    /// The variable holding the size.
-    #[serde(
-        rename = "@valueReference",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
-    pub value_reference: Option<u32>,
-}
+elements! {
+    /// `<Dimension>`: a fixed size (`start`) or the value reference of the structural
+    /// parameter (or constant) that holds it.
+    pub struct Dimension {
+        /// Fixed size.
+        opt_attr start: u64 = "@start",
+        /// The variable holding the size.
+        opt_attr value_reference: u32 = "@valueReference",
+    }
 
-/// `<Start value=…>` of a String or Binary variable (Binary as hex text).
-#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
-pub struct StartValue {
-    /// The value as written.
-    #[serde(rename = "@value")]
-    pub value: String,
-}
+    /// `<Start value=…>` of a String or Binary variable (Binary as hex text).
+    pub struct StartValue {
+        /// The value as written.
+        attr value: String = "@value",
+    }
 
-/// `<TypeDefinitions>`: the named types in document order.
-#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
-pub struct TypeDefinitions {
-    /// One element per type, named by its kind.
-    #[serde(rename = "$value", default)]
-    pub types: Vec<TypeDefinition>,
+    /// `<TypeDefinitions>`: the named types in document order.
+    pub struct TypeDefinitions {
+        /// One element per type, named by its kind.
+        list types: TypeDefinition = "$value",
+    }
 }
 
 /// A named type; only an enumeration's items are read beyond the name.
@@ -57,32 +49,26 @@ pub enum TypeDefinition {
     ClockType(NamedType),
 }
 
-/// A type other than an enumeration: its name.
-#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
-pub struct NamedType {
-    /// The name `declaredType` refers to.
-    #[serde(rename = "@name")]
-    pub name: String,
-}
+elements! {
+    /// A type other than an enumeration: its name.
+    pub struct NamedType {
+        /// The name `declaredType` refers to.
+        attr name: String = "@name",
+    }
 
-/// `<EnumerationType>` with its items.
-#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
-pub struct EnumerationType {
-    /// The name `declaredType` refers to.
-    #[serde(rename = "@name")]
-    pub name: String,
-    /// The items.
-    #[serde(rename = "Item", default)]
-    pub items: Vec<Item>,
-}
+    /// `<EnumerationType>` with its items.
+    pub struct EnumerationType {
+        /// The name `declaredType` refers to.
+        attr name: String = "@name",
+        /// The items.
+        list items: Item = "Item",
+    }
 
-/// `<Item name=… value=…>`.
-#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
-pub struct Item {
-    /// Item name.
-    #[serde(rename = "@name")]
-    pub name: String,
-    /// Its value (an `Int64`).
-    #[serde(rename = "@value")]
-    pub value: i64,
+    /// `<Item name=… value=…>`.
+    pub struct Item {
+        /// Item name.
+        attr name: String = "@name",
+        /// Its value (an `Int64`).
+        attr value: i64 = "@value",
+    }
 }

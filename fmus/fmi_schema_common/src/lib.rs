@@ -28,13 +28,6 @@ pub fn to_xml<T: Serialize>(value: &T) -> Result<String, quick_xml::SeError> {
     ))
 }
 
-/// `skip_serializing_if = "is_none"`: an absent optional attribute or element is not
-/// written (the same as `Option::is_none`, short enough for every field's attribute to fit
-/// one line).
-pub fn is_none<T>(value: &Option<T>) -> bool {
-    value.is_none()
-}
-
 /// When a variable may change (`variability`; FMI 2.0 and 3.0 name the same five).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
 #[serde(rename_all = "camelCase")]
@@ -84,94 +77,166 @@ xml_names! {
     Initial { Exact => "exact", Approx => "approx", Calculated => "calculated" }
 }
 
-/// `<UnitDefinitions>`.
-#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
-pub struct UnitDefinitions {
-    /// The units.
-    #[serde(rename = "Unit", default)]
-    pub units: Vec<Unit>,
+/// Declare XML element types, one line a field, for quick-xml's serde mapping (`@name` an
+/// attribute, other names child elements, `$value` the children by their element names):
+/// `attr` a required attribute, `opt_attr` an optional one (`Option`, not written when
+/// `None`), `default_attr` one that reads as the type's default when absent, `child`, `opt`
+/// and `list` a required, optional and repeated child element, `opt_list` a repeated one not
+/// written when empty, `refused` a child read only to be refused (never written), `types` the
+/// five typed children of SSP 1.0 (`Real` … `Enumeration`) with their prefixed names. A child
+/// takes one name, or two: the prefixed name it is written with and the local name it is read
+/// by (SSP). Every type derives the same traits, so the serde attributes the mapping needs are
+/// written once, here, for the FMI 2.0, FMI 3.0 and SSP schemas.
+#[macro_export]
+macro_rules! elements {
+    ($($(#[$meta:meta])* pub struct $name:ident { $($body:tt)* })*) => {
+        $($crate::elements!(@field [$(#[$meta])*] $name [] $($body)*);)*
+    };
+    (@field [$($meta:tt)*] $name:ident [$($out:tt)*]) => {
+        #[derive(Debug, Clone, Default, PartialEq, ::serde::Serialize, ::serde::Deserialize)]
+        $($meta)*
+        pub struct $name { $($out)* }
+    };
+    (@field $meta:tt $name:ident [$($out:tt)*] $(#[$a:meta])*
+        attr $f:ident: $t:ty = $xml:literal, $($rest:tt)*) => {
+        $crate::elements!(@field $meta $name [$($out)* $(#[$a])*
+            #[serde(rename = $xml)] pub $f: $t,] $($rest)*);
+    };
+    (@field $meta:tt $name:ident [$($out:tt)*] $(#[$a:meta])*
+        default_attr $f:ident: $t:ty = $xml:literal, $($rest:tt)*) => {
+        $crate::elements!(@field $meta $name [$($out)* $(#[$a])*
+            #[serde(rename = $xml, default)] pub $f: $t,] $($rest)*);
+    };
+    (@field $meta:tt $name:ident [$($out:tt)*] $(#[$a:meta])*
+        opt_attr $f:ident: $t:ty = $xml:literal, $($rest:tt)*) => {
+        $crate::elements!(@field $meta $name [$($out)* $(#[$a])*
+            #[serde(rename = $xml, default, skip_serializing_if = "Option::is_none")]
+            pub $f: Option<$t>,] $($rest)*);
+    };
+    (@field $meta:tt $name:ident [$($out:tt)*] $(#[$a:meta])*
+        child $f:ident: $t:ty = $ser:literal $de:literal, $($rest:tt)*) => {
+        $crate::elements!(@field $meta $name [$($out)* $(#[$a])*
+            #[serde(rename(serialize = $ser, deserialize = $de))] pub $f: $t,] $($rest)*);
+    };
+    (@field $meta:tt $name:ident [$($out:tt)*] $(#[$a:meta])*
+        child $f:ident: $t:ty = $xml:literal, $($rest:tt)*) => {
+        $crate::elements!(@field $meta $name [$($out)* $(#[$a])*
+            #[serde(rename = $xml)] pub $f: $t,] $($rest)*);
+    };
+    (@field $meta:tt $name:ident [$($out:tt)*] $(#[$a:meta])*
+        opt $f:ident: $t:ty = $ser:literal $de:literal, $($rest:tt)*) => {
+        $crate::elements!(@field $meta $name [$($out)* $(#[$a])*
+            #[serde(rename(serialize = $ser, deserialize = $de), default,
+                skip_serializing_if = "Option::is_none")]
+            pub $f: Option<$t>,] $($rest)*);
+    };
+    (@field $meta:tt $name:ident [$($out:tt)*] $(#[$a:meta])*
+        opt $f:ident: $t:ty = $xml:literal, $($rest:tt)*) => {
+        $crate::elements!(@field $meta $name [$($out)* $(#[$a])*
+            #[serde(rename = $xml, default, skip_serializing_if = "Option::is_none")]
+            pub $f: Option<$t>,] $($rest)*);
+    };
+    (@field $meta:tt $name:ident [$($out:tt)*] $(#[$a:meta])*
+        list $f:ident: $t:ty = $ser:literal $de:literal, $($rest:tt)*) => {
+        $crate::elements!(@field $meta $name [$($out)* $(#[$a])*
+            #[serde(rename(serialize = $ser, deserialize = $de), default)]
+            pub $f: Vec<$t>,] $($rest)*);
+    };
+    (@field $meta:tt $name:ident [$($out:tt)*] $(#[$a:meta])*
+        list $f:ident: $t:ty = $xml:literal, $($rest:tt)*) => {
+        $crate::elements!(@field $meta $name [$($out)* $(#[$a])*
+            #[serde(rename = $xml, default)] pub $f: Vec<$t>,] $($rest)*);
+    };
+    (@field $meta:tt $name:ident [$($out:tt)*] $(#[$a:meta])*
+        opt_list $f:ident: $t:ty = $xml:literal, $($rest:tt)*) => {
+        $crate::elements!(@field $meta $name [$($out)* $(#[$a])*
+            #[serde(rename = $xml, default, skip_serializing_if = "Vec::is_empty")]
+            pub $f: Vec<$t>,] $($rest)*);
+    };
+    (@field $meta:tt $name:ident [$($out:tt)*] $(#[$a:meta])*
+        refused $f:ident: $t:ty = $ser:literal $de:literal, $($rest:tt)*) => {
+        $crate::elements!(@field $meta $name [$($out)* $(#[$a])*
+            #[serde(rename(serialize = $ser, deserialize = $de), default, skip_serializing)]
+            pub $f: $t,] $($rest)*);
+    };
+    (@field $meta:tt $name:ident [$($out:tt)*]
+        types $t:ty = [$real:literal $integer:literal $boolean:literal $string:literal
+            $enumeration:literal], $($rest:tt)*) => {
+        $crate::elements!(@field $meta $name [$($out)*]
+            #[doc = concat!("`<", $real, ">`.")] opt real: $t = $real "Real",
+            #[doc = concat!("`<", $integer, ">`.")] opt integer: $t = $integer "Integer",
+            #[doc = concat!("`<", $boolean, ">`.")] opt boolean: $t = $boolean "Boolean",
+            #[doc = concat!("`<", $string, ">`.")] opt string: $t = $string "String",
+            #[doc = concat!("`<", $enumeration, ">`.")]
+            opt enumeration: $t = $enumeration "Enumeration",
+            $($rest)*);
+    };
 }
 
-/// `<Unit>` with its SI base-unit exponents.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct Unit {
-    /// Unit name as used in `Real/@unit`.
-    #[serde(rename = "@name")]
-    pub name: String,
-    /// Exponents of the SI base units.
-    #[serde(rename = "BaseUnit", default, skip_serializing_if = "is_none")]
-    pub base_unit: Option<BaseUnit>,
-}
+elements! {
+    /// `<UnitDefinitions>`.
+    pub struct UnitDefinitions {
+        /// The units.
+        list units: Unit = "Unit",
+    }
 
-/// `<BaseUnit>`: value in SI = factor · value + offset, with the given exponents.
-#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
-pub struct BaseUnit {
-    /// Kilogram exponent.
-    #[serde(rename = "@kg", default, skip_serializing_if = "is_none")]
-    pub kg: Option<i32>,
-    /// Metre exponent.
-    #[serde(rename = "@m", default, skip_serializing_if = "is_none")]
-    pub m: Option<i32>,
-    /// Second exponent.
-    #[serde(rename = "@s", default, skip_serializing_if = "is_none")]
-    pub s: Option<i32>,
-    /// Ampere exponent.
-    #[serde(rename = "@A", default, skip_serializing_if = "is_none")]
-    pub ampere: Option<i32>,
-    /// Kelvin exponent.
-    #[serde(rename = "@K", default, skip_serializing_if = "is_none")]
-    pub kelvin: Option<i32>,
-    /// Mole exponent.
-    #[serde(rename = "@mol", default, skip_serializing_if = "is_none")]
-    pub mol: Option<i32>,
-    /// Candela exponent.
-    #[serde(rename = "@cd", default, skip_serializing_if = "is_none")]
-    pub cd: Option<i32>,
-    /// Radian exponent.
-    #[serde(rename = "@rad", default, skip_serializing_if = "is_none")]
-    pub rad: Option<i32>,
-    /// Scale factor to SI.
-    #[serde(rename = "@factor", default, skip_serializing_if = "is_none")]
-    pub factor: Option<f64>,
-    /// Offset to SI.
-    #[serde(rename = "@offset", default, skip_serializing_if = "is_none")]
-    pub offset: Option<f64>,
-}
+    /// `<Unit>` with its SI base-unit exponents.
+    pub struct Unit {
+        /// Unit name as used in `Real/@unit`.
+        attr name: String = "@name",
+        /// Exponents of the SI base units.
+        opt base_unit: BaseUnit = "BaseUnit",
+    }
 
-/// `<LogCategories>`.
-#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
-pub struct LogCategories {
-    /// The categories.
-    #[serde(rename = "Category", default)]
-    pub categories: Vec<Category>,
-}
+    /// `<BaseUnit>`: value in SI = factor · value + offset, with the given exponents.
+    pub struct BaseUnit {
+        /// Kilogram exponent.
+        opt_attr kg: i32 = "@kg",
+        /// Metre exponent.
+        opt_attr m: i32 = "@m",
+        /// Second exponent.
+        opt_attr s: i32 = "@s",
+        /// Ampere exponent.
+        opt_attr ampere: i32 = "@A",
+        /// Kelvin exponent.
+        opt_attr kelvin: i32 = "@K",
+        /// Mole exponent.
+        opt_attr mol: i32 = "@mol",
+        /// Candela exponent.
+        opt_attr cd: i32 = "@cd",
+        /// Radian exponent.
+        opt_attr rad: i32 = "@rad",
+        /// Scale factor to SI.
+        opt_attr factor: f64 = "@factor",
+        /// Offset to SI.
+        opt_attr offset: f64 = "@offset",
+    }
 
-/// `<Category>`.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct Category {
-    /// Category name.
-    #[serde(rename = "@name")]
-    pub name: String,
-    /// What is logged under it.
-    #[serde(rename = "@description", default, skip_serializing_if = "is_none")]
-    pub description: Option<String>,
-}
+    /// `<LogCategories>`.
+    pub struct LogCategories {
+        /// The categories.
+        list categories: Category = "Category",
+    }
 
-/// `<DefaultExperiment>`.
-#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
-pub struct DefaultExperiment {
-    /// Start time (s).
-    #[serde(rename = "@startTime", default, skip_serializing_if = "is_none")]
-    pub start_time: Option<f64>,
-    /// Stop time (s).
-    #[serde(rename = "@stopTime", default, skip_serializing_if = "is_none")]
-    pub stop_time: Option<f64>,
-    /// Relative tolerance.
-    #[serde(rename = "@tolerance", default, skip_serializing_if = "is_none")]
-    pub tolerance: Option<f64>,
-    /// Suggested communication step (s).
-    #[serde(rename = "@stepSize", default, skip_serializing_if = "is_none")]
-    pub step_size: Option<f64>,
+    /// `<Category>`.
+    pub struct Category {
+        /// Category name.
+        attr name: String = "@name",
+        /// What is logged under it.
+        opt_attr description: String = "@description",
+    }
+
+    /// `<DefaultExperiment>`.
+    pub struct DefaultExperiment {
+        /// Start time (s).
+        opt_attr start_time: f64 = "@startTime",
+        /// Stop time (s).
+        opt_attr stop_time: f64 = "@stopTime",
+        /// Relative tolerance.
+        opt_attr tolerance: f64 = "@tolerance",
+        /// Suggested communication step (s).
+        opt_attr step_size: f64 = "@stepSize",
+    }
 }
 
 impl LogCategories {

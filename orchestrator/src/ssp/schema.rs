@@ -26,70 +26,10 @@ pub const OSP_ANNOTATION: &str = "com.opensimulationplatform";
 /// `type` of the annotation that carries the communication step.
 pub const STEP_ANNOTATION: &str = "org.bridge-cosim.experiment";
 
-/// Declare SSP element types, one line a field: `attr` a required attribute, `opt_attr` an
-/// optional one (`Option`, not written when `None`), `child`, `opt` and `list` a required,
-/// optional and repeated child element (written with its prefix, read by its local name),
-/// `refused` a child read only to be refused (never written), `types` the five typed
-/// children of SSP 1.0 (`Real` … `Enumeration`) with their prefixed names. Every type
-/// derives the same traits, so the serde attributes that the XML mapping needs are written
-/// once, here.
-macro_rules! elements {
-    ($($(#[$meta:meta])* pub struct $name:ident { $($body:tt)* })*) => {
-        $(elements!(@field [$(#[$meta])*] $name [] $($body)*);)*
-    };
-    (@field [$($meta:tt)*] $name:ident [$($out:tt)*]) => {
-        #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
-        $($meta)*
-        pub struct $name { $($out)* }
-    };
-    (@field $meta:tt $name:ident [$($out:tt)*] $(#[$a:meta])*
-        attr $f:ident: $t:ty = $xml:literal, $($rest:tt)*) => {
-        elements!(@field $meta $name [$($out)* $(#[$a])*
-            #[serde(rename = $xml)] pub $f: $t,] $($rest)*);
-    };
-    (@field $meta:tt $name:ident [$($out:tt)*] $(#[$a:meta])*
-        opt_attr $f:ident: $t:ty = $xml:literal, $($rest:tt)*) => {
-        elements!(@field $meta $name [$($out)* $(#[$a])*
-            #[serde(rename = $xml, default, skip_serializing_if = "Option::is_none")]
-            pub $f: Option<$t>,] $($rest)*);
-    };
-    (@field $meta:tt $name:ident [$($out:tt)*] $(#[$a:meta])*
-        child $f:ident: $t:ty = $ser:literal $de:literal, $($rest:tt)*) => {
-        elements!(@field $meta $name [$($out)* $(#[$a])*
-            #[serde(rename(serialize = $ser, deserialize = $de))] pub $f: $t,] $($rest)*);
-    };
-    (@field $meta:tt $name:ident [$($out:tt)*] $(#[$a:meta])*
-        opt $f:ident: $t:ty = $ser:literal $de:literal, $($rest:tt)*) => {
-        elements!(@field $meta $name [$($out)* $(#[$a])*
-            #[serde(rename(serialize = $ser, deserialize = $de), default,
-                skip_serializing_if = "Option::is_none")]
-            pub $f: Option<$t>,] $($rest)*);
-    };
-    (@field $meta:tt $name:ident [$($out:tt)*] $(#[$a:meta])*
-        list $f:ident: $t:ty = $ser:literal $de:literal, $($rest:tt)*) => {
-        elements!(@field $meta $name [$($out)* $(#[$a])*
-            #[serde(rename(serialize = $ser, deserialize = $de), default)]
-            pub $f: Vec<$t>,] $($rest)*);
-    };
-    (@field $meta:tt $name:ident [$($out:tt)*] $(#[$a:meta])*
-        refused $f:ident: $t:ty = $ser:literal $de:literal, $($rest:tt)*) => {
-        elements!(@field $meta $name [$($out)* $(#[$a])*
-            #[serde(rename(serialize = $ser, deserialize = $de), default, skip_serializing)]
-            pub $f: $t,] $($rest)*);
-    };
-    (@field $meta:tt $name:ident [$($out:tt)*]
-        types $t:ty = [$real:literal $integer:literal $boolean:literal $string:literal
-            $enumeration:literal], $($rest:tt)*) => {
-        elements!(@field $meta $name [$($out)*]
-            #[doc = concat!("`<", $real, ">`.")] opt real: $t = $real "Real",
-            #[doc = concat!("`<", $integer, ">`.")] opt integer: $t = $integer "Integer",
-            #[doc = concat!("`<", $boolean, ">`.")] opt boolean: $t = $boolean "Boolean",
-            #[doc = concat!("`<", $string, ">`.")] opt string: $t = $string "String",
-            #[doc = concat!("`<", $enumeration, ">`.")]
-            opt enumeration: $t = $enumeration "Enumeration",
-            $($rest)*);
-    };
-}
+// The element types are declared with `fmi_schema_common::elements!` (one line a field; the
+// FMI schemas use it too): attributes as `@name`, children written with their prefix and read
+// by their local name.
+use fmi_schema_common::elements;
 
 elements! {
     /// `<ssd:SystemStructureDescription>`.

@@ -54,6 +54,29 @@ pub fn no_panic(what: &str, case: usize, input: &[u8], check: impl FnOnce()) {
     }
 }
 
+/// The property loop: `cases(default_cases)` mutations of `originals` in turn (seeded by
+/// `seed`), each given to `accepts` under [`no_panic`]; returns how many it accepted (so
+/// that a test can require the mutations not to be all fatal).
+pub fn accepted_mutations(
+    what: &str,
+    seed: u64,
+    default_cases: usize,
+    originals: &[&str],
+    mut accepts: impl FnMut(usize, &[u8]) -> bool,
+) -> usize {
+    let mut mutator = Mutator::new(seed);
+    let mut accepted = 0;
+    for case in 0..cases(default_cases) {
+        let input = mutator.mutate(originals[case % originals.len()].as_bytes());
+        no_panic(what, case, &input, || {
+            if accepts(case, &input) {
+                accepted += 1;
+            }
+        });
+    }
+    accepted
+}
+
 /// A seeded source of mutated inputs.
 pub struct Mutator {
     rng: ChaCha8Rng,

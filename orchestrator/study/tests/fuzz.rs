@@ -3,21 +3,11 @@
 //! configuration's checks, and mutated plan manifests through `read_manifest` with its name
 //! checks. Seeded and bounded: a few seconds in CI (`BRIDGE_FUZZ_CASES` raises the count).
 
-use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::path::Path;
 
-use abi_harness::mutate::{Mutator, cases};
+use abi_harness::mutate::accepted_mutations;
 use bridge_study::file;
 use bridge_study::record::{self, MANIFEST};
-
-fn no_panic(what: &str, case: usize, input: &[u8], check: impl FnOnce()) {
-    if catch_unwind(AssertUnwindSafe(check)).is_err() {
-        panic!(
-            "{what}: case {case} panicked on {:?}",
-            String::from_utf8_lossy(input)
-        );
-    }
-}
 
 #[test]
 fn mutated_study_files_never_panic_the_parser_or_the_checks() {
@@ -27,18 +17,15 @@ fn mutated_study_files_never_panic_the_parser_or_the_checks() {
         file::write_defaults(),
         std::fs::read_to_string(&example).unwrap(),
     ];
-    let mut mutator = Mutator::new(2727);
-    let mut accepted = 0;
-    for case in 0..cases(1500) {
-        let input = mutator.mutate(originals[case % originals.len()].as_bytes());
-        no_panic("study file", case, &input, || {
-            let text = String::from_utf8_lossy(&input);
-            if let Ok(loaded) = file::parse(Some(Path::new("fuzz.toml")), text.into_owned(), &[]) {
-                accepted += 1;
-                let _ = loaded.config.validate();
-            }
-        });
-    }
+    let originals = [originals[0].as_str(), originals[1].as_str()];
+    let accepted = accepted_mutations("study file", 2727, 1500, &originals, |_, input| {
+        let text = String::from_utf8_lossy(input).into_owned();
+        let Ok(loaded) = file::parse(Some(Path::new("fuzz.toml")), text, &[]) else {
+            return false;
+        };
+        let _ = loaded.config.validate();
+        true
+    });
     assert!(accepted > 20, "only {accepted} mutated study files parsed");
 }
 
@@ -87,30 +74,26 @@ fn mutated_manifests_never_panic_the_reader() {
         record::read_manifest(dir.path()).is_ok(),
         "the unmutated manifest reads"
     );
-    let mut mutator = Mutator::new(2828);
-    let mut accepted = 0;
-    for case in 0..cases(1500) {
-        let input = mutator.mutate(original.as_bytes());
-        std::fs::write(dir.path().join(MANIFEST), &input).unwrap();
-        no_panic("manifest", case, &input, || {
-            if let Ok(manifest) = record::read_manifest(dir.path()) {
-                accepted += 1;
-                // What is accepted names nothing outside the plan folder.
-                for case in manifest.parts.iter().flat_map(|p| &p.cases) {
-                    assert!(
-                        !case.id.contains('/') && case.id != "." && case.id != "..",
-                        "{}",
-                        case.id
-                    );
-                    let escapes = case.ssd.starts_with('/')
-                        || case
-                            .ssd
-                            .split('/')
-                            .any(|p| p.is_empty() || p == "." || p == "..");
-                    assert!(!escapes, "{}", case.ssd);
-                }
-            }
-        });
-    }
+    let accepted = accepted_mutations("manifest", 2828, 1500, &[&original], |_, input| {
+        std::fs::write(dir.path().join(MANIFEST), input).unwrap();
+        let Ok(manifest) = record::read_manifest(dir.path()) else {
+            return false;
+        };
+        // What is accepted names nothing outside the plan folder.
+        for case in manifest.parts.iter().flat_map(|p| &p.cases) {
+            assert!(
+                !case.id.contains('/') && case.id != "." && case.id != "..",
+                "{}",
+                case.id
+            );
+            let escapes = case.ssd.starts_with('/')
+                || case
+                    .ssd
+                    .split('/')
+                    .any(|p| p.is_empty() || p == "." || p == "..");
+            assert!(!escapes, "{}", case.ssd);
+        }
+        true
+    });
     assert!(accepted > 20, "only {accepted} mutated manifests read");
 }

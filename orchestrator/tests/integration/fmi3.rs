@@ -8,7 +8,7 @@ use orchestrator::fmu::{self, CheckOptions, FmiVersion, Fmu, FmuError};
 use orchestrator::master::{self, MemoryRecorder, Options};
 use orchestrator::ssp::System;
 
-use crate::support::{description_of, packaged_fmu, target_dir, write_zip};
+use crate::support::{description_of, description_only, packaged_fmu, target_dir};
 
 /// Every unit with an FMI 3.0 build.
 const UNITS: [&str; 5] = [
@@ -140,11 +140,7 @@ fn a_mixed_fmi2_fmi3_system_equals_the_all_fmi2_run() {
 fn fmi1_and_model_exchange_only_fmus_are_refused_saying_why() {
     let dir = tempfile::tempdir().unwrap();
     let fmi1 = r#"<?xml version="1.0"?><fmiModelDescription fmiVersion="1.0" modelName="m" modelIdentifier="m" guid="{x}"><ModelVariables/></fmiModelDescription>"#;
-    let path = write_zip(
-        dir.path(),
-        "fmi1.fmu",
-        &[("modelDescription.xml", fmi1.as_bytes())],
-    );
+    let path = description_only(dir.path(), "fmi1.fmu", fmi1);
     let error = Fmu::open(&path, CheckOptions::default())
         .unwrap_err()
         .to_string();
@@ -157,11 +153,7 @@ fn fmi1_and_model_exchange_only_fmus_are_refused_saying_why() {
 
     // The FMI 3.0 road with <CoSimulation> renamed: Model Exchange only.
     let xml = description_of(&packaged_fmu3("road")).replace("<CoSimulation ", "<ModelExchange ");
-    let path = write_zip(
-        dir.path(),
-        "me3.fmu",
-        &[("modelDescription.xml", xml.as_bytes())],
-    );
+    let path = description_only(dir.path(), "me3.fmu", &xml);
     let error = Fmu::open(&path, CheckOptions::default())
         .unwrap_err()
         .to_string();

@@ -3,7 +3,7 @@
 use orchestrator::fmu::{CheckOptions, Fmu, FmuError, LogOptions, State, Status};
 use orchestrator::slave::Slave;
 
-use crate::support::{description_of, description_xml, packaged_fmu, write_zip};
+use crate::support::{description_of, description_only, description_xml, packaged_fmu, write_zip};
 
 fn open(path: &std::path::Path) -> Result<Fmu, FmuError> {
     Fmu::open(path, CheckOptions::default())
@@ -12,11 +12,7 @@ fn open(path: &std::path::Path) -> Result<Fmu, FmuError> {
 #[test]
 fn malformed_xml_is_a_schema_error() {
     let dir = tempfile::tempdir().unwrap();
-    let fmu = write_zip(
-        dir.path(),
-        "bad.fmu",
-        &[("modelDescription.xml", b"<fmiModelDescription fmiVersion=")],
-    );
+    let fmu = description_only(dir.path(), "bad.fmu", "<fmiModelDescription fmiVersion=");
     let error = open(&fmu).unwrap_err();
     assert!(matches!(error, FmuError::Schema { .. }), "{error}");
     assert!(error.to_string().contains("bad.fmu"), "{error}");
@@ -42,11 +38,7 @@ fn not_a_zip_is_refused() {
 fn missing_binary_names_the_file() {
     let dir = tempfile::tempdir().unwrap();
     let xml = description_xml("m", &[("y", "output")]);
-    let fmu = write_zip(
-        dir.path(),
-        "m.fmu",
-        &[("modelDescription.xml", xml.as_bytes())],
-    );
+    let fmu = description_only(dir.path(), "m.fmu", &xml);
     let error = open(&fmu).unwrap_err().to_string();
     assert!(
         error.contains("has no binaries/linux64/m.so (platform folders present: none)"),
@@ -119,11 +111,7 @@ fn rule_violations_are_errors_unless_lenient() {
     let dir = tempfile::tempdir().unwrap();
     // An output that ModelStructure does not list.
     let xml = description_xml("m", &[("y", "output")]).replace(r#"<Unknown index="1"/>"#, "");
-    let fmu = write_zip(
-        dir.path(),
-        "m.fmu",
-        &[("modelDescription.xml", xml.as_bytes())],
-    );
+    let fmu = description_only(dir.path(), "m.fmu", &xml);
     let error = open(&fmu).unwrap_err().to_string();
     assert!(error.contains("not in ModelStructure/Outputs"), "{error}");
     // Lenient: the problems are warnings, the next check (the binary) fails.
@@ -292,11 +280,7 @@ fn aliases_are_legal() {
         r#"name="y_alias" valueReference="1""#,
     );
     assert!(xml.contains(r#"name="y_alias" valueReference="1""#));
-    let fmu = write_zip(
-        dir.path(),
-        "m.fmu",
-        &[("modelDescription.xml", xml.as_bytes())],
-    );
+    let fmu = description_only(dir.path(), "m.fmu", &xml);
     let error = open(&fmu).unwrap_err();
     assert!(matches!(error, FmuError::MissingBinary { .. }), "{error}");
 }

@@ -4,7 +4,7 @@
 
 use std::path::Path;
 
-use abi_harness::mutate::{Mutator, cases, no_panic};
+use abi_harness::mutate::accepted_mutations;
 use fmi2_schema::ModelDescription;
 use orchestrator::ssp::{self, ParameterStyle};
 
@@ -17,20 +17,16 @@ fn mutated_model_descriptions_never_panic_the_reader_or_the_checks() {
         .iter()
         .map(|id| description_of(&packaged_fmu(id)))
         .collect();
-    let mut mutator = Mutator::new(16);
-    let mut accepted = 0;
-    for case in 0..cases(3000) {
-        let input = mutator.mutate(originals[case % originals.len()].as_bytes());
-        no_panic("modelDescription", case, &input, || {
-            let text = String::from_utf8_lossy(&input);
-            if let Ok(md) = ModelDescription::from_xml(&text) {
-                accepted += 1;
-                let _ = md.problems();
-                let xml = md.to_xml().expect("an accepted description writes");
-                ModelDescription::from_xml(&xml).expect("and reads back");
-            }
-        });
-    }
+    let originals: Vec<&str> = originals.iter().map(String::as_str).collect();
+    let accepted = accepted_mutations("modelDescription", 16, 3000, &originals, |_, input| {
+        let Ok(md) = ModelDescription::from_xml(&String::from_utf8_lossy(input)) else {
+            return false;
+        };
+        let _ = md.problems();
+        let xml = md.to_xml().expect("an accepted description writes");
+        ModelDescription::from_xml(&xml).expect("and reads back");
+        true
+    });
     // The mutations are not all fatal: the checks ran on accepted descriptions too.
     assert!(
         accepted > 100,
@@ -55,22 +51,16 @@ fn mutated_ssds_never_panic_the_reader() {
     let original = system_folder(dir.path());
     let folder = dir.path().join("system");
     assert!(ssp::read(&folder).is_ok(), "the unmutated system reads");
-    let mut mutator = Mutator::new(1616);
-    let mut accepted = 0;
-    for case in 0..cases(600) {
-        let input = mutator.mutate(original.as_bytes());
-        std::fs::write(folder.join("SystemStructure.ssd"), &input).unwrap();
-        no_panic("SSD", case, &input, || {
-            match ssp::read(&folder) {
-                Ok(_) => accepted += 1,
-                // Errors never quote the file: a message stays short whatever the input.
-                Err(error) => {
-                    let message = error.to_string();
-                    assert!(message.len() < 2000, "case {case}: {message}");
-                }
-            }
-        });
-    }
+    let accepted = accepted_mutations("SSD", 1616, 600, &[&original], |case, input| {
+        std::fs::write(folder.join("SystemStructure.ssd"), input).unwrap();
+        // Errors never quote the file: a message stays short whatever the input.
+        ssp::read(&folder)
+            .map_err(|error| {
+                let message = error.to_string();
+                assert!(message.len() < 2000, "case {case}: {message}");
+            })
+            .is_ok()
+    });
     assert!(accepted > 10, "only {accepted} mutated SSDs were read");
 }
 
@@ -85,21 +75,19 @@ fn mutated_fmi3_descriptions_never_panic_the_reader_or_the_view() {
             description_of(&fmu)
         })
         .collect();
-    let mut mutator = Mutator::new(33);
-    let mut accepted = 0;
-    for case in 0..cases(2000) {
-        let input = mutator.mutate(originals[case % originals.len()].as_bytes());
-        no_panic("FMI 3.0 modelDescription", case, &input, || {
-            let text = String::from_utf8_lossy(&input);
-            if let Ok(md) = fmi3_schema::ModelDescription::from_xml(&text) {
-                accepted += 1;
-                let view = orchestrator::fmu::fmi3::view::fmi2_view(&md);
-                let _ = orchestrator::fmu::problems(&view);
-                let xml = md.to_xml().expect("an accepted description writes");
-                fmi3_schema::ModelDescription::from_xml(&xml).expect("and reads back");
-            }
-        });
-    }
+    let originals: Vec<&str> = originals.iter().map(String::as_str).collect();
+    let what = "FMI 3.0 modelDescription";
+    let accepted = accepted_mutations(what, 33, 2000, &originals, |_, input| {
+        let text = String::from_utf8_lossy(input);
+        let Ok(md) = fmi3_schema::ModelDescription::from_xml(&text) else {
+            return false;
+        };
+        let view = orchestrator::fmu::fmi3::view::fmi2_view(&md);
+        let _ = orchestrator::fmu::problems(&view);
+        let xml = md.to_xml().expect("an accepted description writes");
+        fmi3_schema::ModelDescription::from_xml(&xml).expect("and reads back");
+        true
+    });
     assert!(
         accepted > 50,
         "only {accepted} mutated FMI 3.0 descriptions parsed"

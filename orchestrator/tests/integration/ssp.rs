@@ -6,7 +6,9 @@ use std::path::{Path, PathBuf};
 use orchestrator::fmu::{CheckOptions, Limit, Limits};
 use orchestrator::ssp::{self, ParameterStyle, SspError, System, Value};
 
-use crate::support::{assert_archive_xml_well_formed, description_xml, packaged_fmu, write_zip};
+use crate::support::{
+    assert_archive_xml_well_formed, description_only, description_xml, packaged_fmu, write_zip,
+};
 
 /// An FMU with only a description (enough for every check before loading).
 fn interface_fmu(dir: &Path, id: &str) -> PathBuf {
@@ -19,11 +21,7 @@ fn interface_fmu(dir: &Path, id: &str) -> PathBuf {
             ("z", "output"),
         ],
     );
-    write_zip(
-        dir,
-        &format!("{id}.fmu"),
-        &[("modelDescription.xml", xml.as_bytes())],
-    )
+    description_only(dir, &format!("{id}.fmu"), &xml)
 }
 
 fn two_components(dir: &Path) -> System {
@@ -276,11 +274,7 @@ fn written_ssp_reads_back_the_same_system() {
 fn connected_types_must_match() {
     let dir = tempfile::tempdir().unwrap();
     let xml = description_xml("mi", &[("y", "output")]).replace("<Real/>", "<Integer/>");
-    let int_fmu = write_zip(
-        dir.path(),
-        "mi.fmu",
-        &[("modelDescription.xml", xml.as_bytes())],
-    );
+    let int_fmu = description_only(dir.path(), "mi.fmu", &xml);
     let mut system = System::new("t");
     system.add_component("i", &int_fmu).unwrap();
     system

@@ -19,6 +19,11 @@ pub(crate) fn write_zip(dir: &Path, name: &str, entries: &[(&str, &[u8])]) -> Pa
     path
 }
 
+/// An archive `dir/name` holding only this `modelDescription.xml` (no binary).
+pub(crate) fn description_only(dir: &Path, name: &str, xml: &str) -> PathBuf {
+    write_zip(dir, name, &[("modelDescription.xml", xml.as_bytes())])
+}
+
 /// The `modelDescription.xml` of a packaged FMU.
 pub(crate) fn description_of(fmu: &Path) -> String {
     let file = std::fs::File::open(fmu).expect("open fmu");

@@ -23,6 +23,20 @@ pub(crate) fn oscillator() -> System {
     oscillator_of(&mock::add)
 }
 
+/// The mock oscillator with `name = value`, run in steps of 0.1 s to its failure: the error
+/// and what was recorded.
+fn failed_run(name: &str, value: &str) -> (MasterError, MemoryRecorder) {
+    let mut system = oscillator();
+    system.set(name, value, "test").unwrap();
+    let options = Options {
+        step: 0.1,
+        ..Options::default()
+    };
+    let mut recorder = MemoryRecorder::default();
+    let error = mock::run(&system, &options, &mut recorder).unwrap_err();
+    (error, recorder)
+}
+
 pub(crate) fn run(system: &System, options: &Options) -> Result<MemoryRecorder, MasterError> {
     let mut recorder = MemoryRecorder::default();
     mock::run(system, options, &mut recorder)?;
@@ -324,14 +338,7 @@ fn the_mock_steps_like_the_faulty_fmu() {
 
 #[test]
 fn a_failing_mock_step_stops_the_run_at_its_time() {
-    let mut system = oscillator();
-    system.set("q.fail_at", "0.35", "test").unwrap();
-    let options = Options {
-        step: 0.1,
-        ..Options::default()
-    };
-    let mut recorder = MemoryRecorder::default();
-    let error = mock::run(&system, &options, &mut recorder).unwrap_err();
+    let (error, recorder) = failed_run("q.fail_at", "0.35");
     let MasterError::Failed { time, .. } = &error else {
         panic!("{error}");
     };
@@ -357,14 +364,7 @@ fn the_registry_lists_each_algorithm_once_with_help() {
 fn a_non_finite_output_stops_the_run_naming_the_unit_that_produced_it() {
     // p grows as e^(7000 t): 1e304 after the first step of 0.1, inf after the second. q
     // receives it only through the exchange, so the producer p is the one named.
-    let mut system = oscillator();
-    system.set("p.a", "7000", "test").unwrap();
-    let options = Options {
-        step: 0.1,
-        ..Options::default()
-    };
-    let mut recorder = MemoryRecorder::default();
-    let error = mock::run(&system, &options, &mut recorder).unwrap_err();
+    let (error, recorder) = failed_run("p.a", "7000");
     let MasterError::Failed { time, error: cause } = &error else {
         panic!("{error}");
     };

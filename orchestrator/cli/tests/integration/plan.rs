@@ -4,7 +4,7 @@
 use std::path::Path;
 use std::process::{Command, Output};
 
-use super::support::{study_in, succeeded, target_dir};
+use super::support::{ONE_CASE, study_in, succeeded, target_dir};
 
 /// The reduced study of these tests: one speed, one realization, every coupling and the
 /// side studies, so every kind of case and the peak-load dependency occur.
@@ -125,21 +125,13 @@ fn an_unknown_case_and_a_folder_without_a_plan_are_refused() {
     assert!(String::from_utf8_lossy(&done.stderr).contains("manifest.json"));
     let planned = tempfile::tempdir().unwrap();
     let fmu_dir = target_dir().join("fmu");
-    succeeded(&study(
-        &[
-            "--speeds",
-            "60",
-            "--realizations",
-            "1",
-            "--couplings",
-            "two-way",
-            "--no-side-studies",
-            "--fmu-dir",
-            fmu_dir.to_str().unwrap(),
-            "--plan",
-        ],
-        &[planned.path()],
-    ));
+    let plan = [
+        "--no-side-studies",
+        "--fmu-dir",
+        fmu_dir.to_str().unwrap(),
+        "--plan",
+    ];
+    succeeded(&study(&[&ONE_CASE[..], &plan].concat(), &[planned.path()]));
     let done = study(
         &["--run-case"],
         &[planned.path(), Path::new("two-way_61mph_seed1")],

@@ -1,12 +1,9 @@
 //! `cosim study` end to end on a reduced case set, and its refusals.
 
-use std::process::Command;
-
-use super::support::{exited, interrupt, packaged_fmu, run_study, study_in, succeeded, target_dir};
-
-fn cosim() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_cosim"))
-}
+use super::support::{
+    ONE_CASE, cosim, exited, interrupt, packaged_fmu, refused_study, run_study, study_in,
+    succeeded, target_dir,
+};
 
 #[test]
 fn a_reduced_study_writes_the_whole_report() {
@@ -130,21 +127,8 @@ fn assert_summary(summary: &str) {
 /// `cosim study ARGS` exits with `code` and names the problem on stderr; with exit 2 (an
 /// option checked up front) nothing is written, not even the output folder.
 fn assert_refused_with(code: i32, args: &[&str], needle: &str) {
-    let dir = tempfile::tempdir().unwrap();
-    let out = dir.path().join("out");
-    let done = cosim()
-        .arg("study")
-        .args(args)
-        .arg("--out")
-        .arg(&out)
-        .output()
-        .unwrap();
-    let stderr = String::from_utf8_lossy(&done.stderr);
-    assert_eq!(done.status.code(), Some(code), "{args:?}: {stderr}");
+    let stderr = refused_study(code, args);
     assert!(stderr.contains(needle), "{args:?}: {stderr}");
-    if code == 2 {
-        assert!(!out.exists(), "{args:?} wrote {}", out.display());
-    }
 }
 
 fn assert_refused(args: &[&str], needle: &str) {
@@ -511,18 +495,8 @@ fn a_t_beam_mesh_off_the_members_is_refused_naming_the_option() {
 
 #[test]
 fn ssp_archives_are_written_beside_the_ssds_only_when_asked_and_hold_the_same_case() {
-    let (out, _) = run_study(&[
-        "--speeds",
-        "60",
-        "--realizations",
-        "1",
-        "--couplings",
-        "two-way",
-        "--approach",
-        "10",
-        "--no-side-studies",
-        "--ssp-archives",
-    ]);
+    let archives = ["--approach", "10", "--no-side-studies", "--ssp-archives"];
+    let (out, _) = run_study(&[&ONE_CASE[..], &archives].concat());
     let ssp = out.path().join("ssp");
     for case in ["two-way_60mph_seed1", "crawl_5mph"] {
         let shared = orchestrator::ssp::read(&ssp.join(format!("{case}.ssd"))).unwrap();

@@ -3,9 +3,8 @@
 //! (The round trip `--write-config` → `--config` against the golden numbers is in `golden.rs`.)
 
 use std::path::{Path, PathBuf};
-use std::process::Command;
 
-use super::support::{run_study, study_in};
+use super::support::{refused_study, run_study, study_in};
 
 /// The README's worked example, `examples/study_beam_half_car.toml`.
 fn worked_example() -> PathBuf {
@@ -18,23 +17,11 @@ fn assert_file_refused(text: &str, args: &[&str], needle: &str) {
     let dir = tempfile::tempdir().unwrap();
     let file = dir.path().join("my.toml");
     std::fs::write(&file, text).unwrap();
-    let out = dir.path().join("out");
-    let done = Command::new(env!("CARGO_BIN_EXE_cosim"))
-        .arg("study")
-        .arg("--config")
-        .arg(&file)
-        .args(args)
-        .arg("--out")
-        .arg(&out)
-        .output()
-        .unwrap();
-    let stderr = String::from_utf8_lossy(&done.stderr);
-    assert_eq!(done.status.code(), Some(2), "{text}: {stderr}");
+    let stderr = refused_study(2, &[&["--config", file.to_str().unwrap()], args].concat());
     assert!(
         stderr.contains(needle),
         "{text}:\n{stderr}\nwanted: {needle}"
     );
-    assert!(!out.exists(), "{text}: wrote {}", out.display());
 }
 
 #[test]

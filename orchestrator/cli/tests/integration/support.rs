@@ -29,6 +29,37 @@ pub(crate) fn exited(done: &Output, code: i32) -> String {
     stderr
 }
 
+/// One realization of the two-way coupling at 60 mph: the one case a check of the study's
+/// files needs (the crawl is added unless the side studies are left out).
+pub(crate) const ONE_CASE: [&str; 6] = [
+    "--speeds",
+    "60",
+    "--realizations",
+    "1",
+    "--couplings",
+    "two-way",
+];
+
+/// `cosim study ARGS --out OUT` into a new temporary folder, checked to exit with `code`;
+/// returns stderr. With exit 2 (refused up front) nothing may be written, not even the output
+/// folder.
+pub(crate) fn refused_study(code: i32, args: &[&str]) -> String {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("out");
+    let done = cosim()
+        .arg("study")
+        .args(args)
+        .arg("--out")
+        .arg(&out)
+        .output()
+        .unwrap();
+    let stderr = exited(&done, code);
+    if code == 2 {
+        assert!(!out.exists(), "{args:?} wrote {}", out.display());
+    }
+    stderr
+}
+
 /// Send `signal` (`-TERM`, `-INT` …) to `child` and wait for it to end.
 pub(crate) fn interrupt(child: std::process::Child, signal: &str) -> Output {
     let killed = Command::new("kill")

@@ -12,50 +12,46 @@ use unit_api::{CoSimModel, Var};
 use crate::abi::Fmi2;
 use crate::ffi::*;
 
-/// `fmi2GetReal`.
-///
-/// # Safety
-/// `c` as for every call; `vr` and `value` must hold `n` elements.
-pub unsafe fn get_real<M: CoSimModel>(
-    c: fmi2Component,
-    vr: *const fmi2ValueReference,
-    n: usize,
-    value: *mut fmi2Real,
-) -> fmi2Status {
-    let call = "fmi2GetReal";
-    // SAFETY: forwarded contract.
-    unsafe { get::<M, Fmi2, _>(c, call, "Real", vr, n, value, n, read_real, None) }.code()
+/// `fmi2Get<Type>` and `fmi2Set<Type>` of each table type: the C types, how a row reads and
+/// writes them, and which values a set refuses (`finite`: no NaN or infinite Real).
+macro_rules! value_calls {
+    ($($get:ident $set:ident $ty:literal $c:ty, $read:expr, $write:expr, $validate:expr;)*) => {$(
+        #[doc = concat!("`fmi2Get", $ty, "`.\n\n# Safety\n`c` as for every call; `vr` and ",
+            "`value` must hold `n` elements.")]
+        pub unsafe fn $get<M: CoSimModel>(
+            c: fmi2Component,
+            vr: *const fmi2ValueReference,
+            n: usize,
+            value: *mut $c,
+        ) -> fmi2Status {
+            let read: fn(&Var<M>, &M) -> $c = $read;
+            let call = concat!("fmi2Get", $ty);
+            // SAFETY: forwarded contract.
+            unsafe { get::<M, Fmi2, _>(c, call, $ty, vr, n, value, n, read, None) }.code()
+        }
+
+        #[doc = concat!("`fmi2Set", $ty, "`.\n\n# Safety\n`c` as for every call; `vr` and ",
+            "`value` must hold `n` elements.")]
+        pub unsafe fn $set<M: CoSimModel>(
+            c: fmi2Component,
+            vr: *const fmi2ValueReference,
+            n: usize,
+            value: *const $c,
+        ) -> fmi2Status {
+            let write: fn(&Var<M>, &mut M, $c) = $write;
+            let call = concat!("fmi2Set", $ty);
+            // SAFETY: forwarded contract.
+            unsafe { set::<M, Fmi2, _>(c, call, $ty, vr, n, value, n, $validate, write) }.code()
+        }
+    )*};
 }
 
-/// `fmi2GetInteger`.
-///
-/// # Safety
-/// `c` as for every call; `vr` and `value` must hold `n` elements.
-pub unsafe fn get_integer<M: CoSimModel>(
-    c: fmi2Component,
-    vr: *const fmi2ValueReference,
-    n: usize,
-    value: *mut fmi2Integer,
-) -> fmi2Status {
-    let call = "fmi2GetInteger";
-    // SAFETY: forwarded contract.
-    unsafe { get::<M, Fmi2, _>(c, call, "Integer", vr, n, value, n, read_integer, None) }.code()
-}
-
-/// `fmi2GetBoolean`.
-///
-/// # Safety
-/// `c` as for every call; `vr` and `value` must hold `n` elements.
-pub unsafe fn get_boolean<M: CoSimModel>(
-    c: fmi2Component,
-    vr: *const fmi2ValueReference,
-    n: usize,
-    value: *mut fmi2Boolean,
-) -> fmi2Status {
-    let call = "fmi2GetBoolean";
-    let read: fn(&Var<M>, &M) -> fmi2Boolean = |var, m| fmi2Boolean::from(read_boolean(var, m));
-    // SAFETY: forwarded contract.
-    unsafe { get::<M, Fmi2, _>(c, call, "Boolean", vr, n, value, n, read, None) }.code()
+value_calls! {
+    get_real set_real "Real" fmi2Real, read_real, write_real, finite;
+    get_integer set_integer "Integer" fmi2Integer, read_integer, write_integer, any_value;
+    get_boolean set_boolean "Boolean" fmi2Boolean,
+        |var, m| fmi2Boolean::from(read_boolean(var, m)),
+        |var, m, v| write_boolean(var, m, v != fmi2False), any_value;
 }
 
 /// `fmi2GetString`: these units have no String variables, so only `n = 0` succeeds.
@@ -70,52 +66,6 @@ pub unsafe fn get_string<M: CoSimModel>(
 ) -> fmi2Status {
     // SAFETY: forwarded contract.
     unsafe { absent_type::<M, Fmi2>(c, "fmi2GetString", "String", true, vr, n) }.code()
-}
-
-/// `fmi2SetReal`: non-finite values are refused.
-///
-/// # Safety
-/// `c` as for every call; `vr` and `value` must hold `n` elements.
-pub unsafe fn set_real<M: CoSimModel>(
-    c: fmi2Component,
-    vr: *const fmi2ValueReference,
-    n: usize,
-    value: *const fmi2Real,
-) -> fmi2Status {
-    let call = "fmi2SetReal";
-    // SAFETY: forwarded contract.
-    unsafe { set::<M, Fmi2, _>(c, call, "Real", vr, n, value, n, finite, write_real) }.code()
-}
-
-/// `fmi2SetInteger`.
-///
-/// # Safety
-/// `c` as for every call; `vr` and `value` must hold `n` elements.
-pub unsafe fn set_integer<M: CoSimModel>(
-    c: fmi2Component,
-    vr: *const fmi2ValueReference,
-    n: usize,
-    value: *const fmi2Integer,
-) -> fmi2Status {
-    let (call, ty) = ("fmi2SetInteger", "Integer");
-    // SAFETY: forwarded contract.
-    unsafe { set::<M, Fmi2, _>(c, call, ty, vr, n, value, n, any_value, write_integer) }.code()
-}
-
-/// `fmi2SetBoolean`.
-///
-/// # Safety
-/// `c` as for every call; `vr` and `value` must hold `n` elements.
-pub unsafe fn set_boolean<M: CoSimModel>(
-    c: fmi2Component,
-    vr: *const fmi2ValueReference,
-    n: usize,
-    value: *const fmi2Boolean,
-) -> fmi2Status {
-    let (call, ty) = ("fmi2SetBoolean", "Boolean");
-    let write: fn(&Var<M>, &mut M, fmi2Boolean) = |var, m, v| write_boolean(var, m, v != fmi2False);
-    // SAFETY: forwarded contract.
-    unsafe { set::<M, Fmi2, _>(c, call, ty, vr, n, value, n, any_value, write) }.code()
 }
 
 /// `fmi2SetString`: these units have no String variables, so only `n = 0` succeeds.

@@ -17,103 +17,53 @@ use unit_api::{CoSimModel, Var};
 use crate::abi::Fmi3;
 use crate::ffi::*;
 
-/// `fmi3GetFloat64`.
-///
-/// # Safety
-/// `c` as for every call; `vr` holds `n_vr` and `values` `n_values` elements.
-pub unsafe fn get_float64<M: CoSimModel>(
-    c: fmi3Instance,
-    vr: *const fmi3ValueReference,
-    n_vr: usize,
-    values: *mut fmi3Float64,
-    n_values: usize,
-) -> fmi3Status {
-    let (call, ty) = ("fmi3GetFloat64", "Float64");
-    let time: Option<fn(f64) -> f64> = Some(|t| t);
-    // SAFETY: forwarded contract.
-    unsafe { get::<M, Fmi3, _>(c, call, ty, vr, n_vr, values, n_values, read_real, time) }.code()
+/// `fmi3Get<Type>` and `fmi3Set<Type>` of each table type: the C types, how a row reads and
+/// writes them, which values a set refuses (`finite`: no NaN or infinite Float64) and how the
+/// independent variable `time` reads (Float64 only).
+macro_rules! value_calls {
+    ($($get:ident $set:ident $ty:literal $c:ty, $read:expr, $write:expr, $validate:expr,
+        $time:expr;)*) => {$(
+        #[doc = concat!("`fmi3Get", $ty, "`.\n\n# Safety\n`c` as for every call; `vr` holds ",
+            "`n_vr` and `values` `n_values` elements.")]
+        pub unsafe fn $get<M: CoSimModel>(
+            c: fmi3Instance,
+            vr: *const fmi3ValueReference,
+            n_vr: usize,
+            values: *mut $c,
+            n_values: usize,
+        ) -> fmi3Status {
+            let read: fn(&Var<M>, &M) -> $c = $read;
+            let time: Option<fn(f64) -> $c> = $time;
+            let call = concat!("fmi3Get", $ty);
+            // SAFETY: forwarded contract.
+            unsafe { get::<M, Fmi3, _>(c, call, $ty, vr, n_vr, values, n_values, read, time) }
+                .code()
+        }
+
+        #[doc = concat!("`fmi3Set", $ty, "`.\n\n# Safety\n`c` as for every call; `vr` holds ",
+            "`n_vr` and `values` `n_values` elements.")]
+        pub unsafe fn $set<M: CoSimModel>(
+            c: fmi3Instance,
+            vr: *const fmi3ValueReference,
+            n_vr: usize,
+            values: *const $c,
+            n_values: usize,
+        ) -> fmi3Status {
+            let write: fn(&Var<M>, &mut M, $c) = $write;
+            let (call, check) = (concat!("fmi3Set", $ty), $validate);
+            // SAFETY: forwarded contract.
+            unsafe { set::<M, Fmi3, _>(c, call, $ty, vr, n_vr, values, n_values, check, write) }
+                .code()
+        }
+    )*};
 }
 
-/// `fmi3GetInt32`.
-///
-/// # Safety
-/// `c` as for every call; `vr` holds `n_vr` and `values` `n_values` elements.
-pub unsafe fn get_int32<M: CoSimModel>(
-    c: fmi3Instance,
-    vr: *const fmi3ValueReference,
-    n_vr: usize,
-    values: *mut fmi3Int32,
-    n_values: usize,
-) -> fmi3Status {
-    let (call, ty, read) = ("fmi3GetInt32", "Int32", read_integer::<M>);
-    // SAFETY: forwarded contract.
-    unsafe { get::<M, Fmi3, _>(c, call, ty, vr, n_vr, values, n_values, read, None) }.code()
-}
-
-/// `fmi3GetBoolean`.
-///
-/// # Safety
-/// `c` as for every call; `vr` holds `n_vr` and `values` `n_values` elements.
-pub unsafe fn get_boolean<M: CoSimModel>(
-    c: fmi3Instance,
-    vr: *const fmi3ValueReference,
-    n_vr: usize,
-    values: *mut fmi3Boolean,
-    n_values: usize,
-) -> fmi3Status {
-    let (call, ty) = ("fmi3GetBoolean", "Boolean");
-    let read: fn(&Var<M>, &M) -> fmi3Boolean = |var, m| fmi3Boolean::from(read_boolean(var, m));
-    // SAFETY: forwarded contract.
-    unsafe { get::<M, Fmi3, _>(c, call, ty, vr, n_vr, values, n_values, read, None) }.code()
-}
-
-/// `fmi3SetFloat64`: non-finite values are refused.
-///
-/// # Safety
-/// `c` as for every call; `vr` holds `n_vr` and `values` `n_values` elements.
-pub unsafe fn set_float64<M: CoSimModel>(
-    c: fmi3Instance,
-    vr: *const fmi3ValueReference,
-    n_vr: usize,
-    values: *const fmi3Float64,
-    n_values: usize,
-) -> fmi3Status {
-    let (call, ty, write) = ("fmi3SetFloat64", "Float64", write_real::<M>);
-    // SAFETY: forwarded contract.
-    unsafe { set::<M, Fmi3, _>(c, call, ty, vr, n_vr, values, n_values, finite, write) }.code()
-}
-
-/// `fmi3SetInt32`.
-///
-/// # Safety
-/// `c` as for every call; `vr` holds `n_vr` and `values` `n_values` elements.
-pub unsafe fn set_int32<M: CoSimModel>(
-    c: fmi3Instance,
-    vr: *const fmi3ValueReference,
-    n_vr: usize,
-    values: *const fmi3Int32,
-    n_values: usize,
-) -> fmi3Status {
-    let (call, ty, write) = ("fmi3SetInt32", "Int32", write_integer::<M>);
-    // SAFETY: forwarded contract.
-    unsafe { set::<M, Fmi3, _>(c, call, ty, vr, n_vr, values, n_values, any_value, write) }.code()
-}
-
-/// `fmi3SetBoolean`.
-///
-/// # Safety
-/// `c` as for every call; `vr` holds `n_vr` and `values` `n_values` elements.
-pub unsafe fn set_boolean<M: CoSimModel>(
-    c: fmi3Instance,
-    vr: *const fmi3ValueReference,
-    n_vr: usize,
-    values: *const fmi3Boolean,
-    n_values: usize,
-) -> fmi3Status {
-    let (call, ty) = ("fmi3SetBoolean", "Boolean");
-    let write: fn(&Var<M>, &mut M, fmi3Boolean) = |var, m, v| write_boolean(var, m, v != fmi3False);
-    // SAFETY: forwarded contract.
-    unsafe { set::<M, Fmi3, _>(c, call, ty, vr, n_vr, values, n_values, any_value, write) }.code()
+value_calls! {
+    get_float64 set_float64 "Float64" fmi3Float64, read_real, write_real, finite, Some(|t| t);
+    get_int32 set_int32 "Int32" fmi3Int32, read_integer, write_integer, any_value, None;
+    get_boolean set_boolean "Boolean" fmi3Boolean,
+        |var, m| fmi3Boolean::from(read_boolean(var, m)),
+        |var, m, v| write_boolean(var, m, v != fmi3False), any_value, None;
 }
 
 /// A get or set of a type the unit has no variables of (`fmi3GetInt8`, `fmi3SetString`,

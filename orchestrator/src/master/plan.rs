@@ -90,44 +90,18 @@ impl Node {
 
     /// Push the input buffers into the slave.
     pub(crate) fn set_inputs(&mut self) -> Result<(), FmuError> {
-        if !self.in_real.vrs.is_empty() {
-            self.slave
-                .set_real(&self.in_real.vrs, &self.in_real.values)?;
-        }
-        if !self.in_int.vrs.is_empty() {
-            self.slave
-                .set_integer(&self.in_int.vrs, &self.in_int.values)?;
-        }
-        if !self.in_bool.vrs.is_empty() {
-            self.slave
-                .set_boolean(&self.in_bool.vrs, &self.in_bool.values)?;
-        }
-        if !self.in_str.vrs.is_empty() {
-            self.slave
-                .set_string(&self.in_str.vrs, &self.in_str.values)?;
-        }
-        Ok(())
+        f64::set(self)?;
+        i32::set(self)?;
+        bool::set(self)?;
+        String::set(self)
     }
 
     /// Read the output buffers from the slave.
     pub(crate) fn get_outputs(&mut self) -> Result<(), FmuError> {
-        if !self.out_real.vrs.is_empty() {
-            self.slave
-                .get_real(&self.out_real.vrs, &mut self.out_real.values)?;
-        }
-        if !self.out_int.vrs.is_empty() {
-            self.slave
-                .get_integer(&self.out_int.vrs, &mut self.out_int.values)?;
-        }
-        if !self.out_bool.vrs.is_empty() {
-            self.slave
-                .get_boolean(&self.out_bool.vrs, &mut self.out_bool.values)?;
-        }
-        if !self.out_str.vrs.is_empty() {
-            self.slave
-                .get_string(&self.out_str.vrs, &mut self.out_str.values)?;
-        }
-        Ok(())
+        f64::get(self)?;
+        i32::get(self)?;
+        bool::get(self)?;
+        String::get(self)
     }
 
     /// Read the output derivatives the run passes on (none without input derivatives).
@@ -239,40 +213,21 @@ pub(crate) fn pull(nodes: &mut [Node], i: usize) -> bool {
 /// included, when the run passes them).
 pub(crate) fn pull_from(nodes: &mut [Node], i: usize, from: impl Fn(usize) -> bool) -> bool {
     super::derivatives::pull_derivatives(nodes, i, &from);
+    // Not short-circuiting: every type is copied.
+    pull_typed::<f64>(nodes, i, &from)
+        | pull_typed::<i32>(nodes, i, &from)
+        | pull_typed::<bool>(nodes, i, &from)
+        | pull_typed::<String>(nodes, i, &from)
+}
+
+/// [`pull_from`] of the connections of one type.
+fn pull_typed<T: Exchanged>(nodes: &mut [Node], i: usize, from: &impl Fn(usize) -> bool) -> bool {
     let mut changed = false;
-    for k in 0..nodes[i].links_real.len() {
-        let link = nodes[i].links_real[k];
+    for k in 0..T::links(&nodes[i]).len() {
+        let link = T::links(&nodes[i])[k];
         if !from(link.source) {
             continue;
         }
-        let value = nodes[link.source].out_real.values[link.from];
-        let slot = &mut nodes[i].in_real.values[link.to];
-        // Bitwise, so that a NaN that stays NaN counts as settled.
-        changed |= slot.to_bits() != value.to_bits();
-        *slot = value;
-    }
-    for k in 0..nodes[i].links_int.len() {
-        let link = nodes[i].links_int[k];
-        if !from(link.source) {
-            continue;
-        }
-        let value = nodes[link.source].out_int.values[link.from];
-        let slot = &mut nodes[i].in_int.values[link.to];
-        changed |= *slot != value;
-        *slot = value;
-    }
-    for k in 0..nodes[i].links_bool.len() {
-        let link = nodes[i].links_bool[k];
-        if !from(link.source) {
-            continue;
-        }
-        let value = nodes[link.source].out_bool.values[link.from];
-        let slot = &mut nodes[i].in_bool.values[link.to];
-        changed |= *slot != value;
-        *slot = value;
-    }
-    for k in 0..nodes[i].links_str.len() {
-        let link = nodes[i].links_str[k];
         // Borrow the source and this node apart (a String is not Copy).
         let (source, node) = if link.source < i {
             let (left, right) = nodes.split_at_mut(i);
@@ -282,19 +237,111 @@ pub(crate) fn pull_from(nodes: &mut [Node], i: usize, from: impl Fn(usize) -> bo
             (&right[0], &mut left[i])
         } else {
             let node = &mut nodes[i];
-            let value = node.out_str.values[link.from].clone();
-            changed |= node.in_str.values[link.to] != value;
-            node.in_str.values[link.to] = value;
+            let value = T::outputs(node).values[link.from].clone();
+            changed |= T::store(&mut T::inputs(node).values[link.to], &value);
             continue;
         };
-        let value = &source.out_str.values[link.from];
-        let slot = &mut node.in_str.values[link.to];
-        if slot != value {
-            changed = true;
-            slot.clone_from(value);
-        }
+        changed |= T::store(
+            &mut T::inputs(node).values[link.to],
+            &T::outputs(source).values[link.from],
+        );
     }
     changed
+}
+
+/// One connection of type `T` from output `vrs.0` of node `s` to input `vrs.1` of node `e`:
+/// the two slots (added if new) and the link between them.
+fn connect<T: Exchanged>(
+    nodes: &mut [Node],
+    (s, e): (usize, usize),
+    vrs: (u32, u32),
+    link: impl Fn(usize, usize) -> Link,
+) {
+    let from = T::outputs_mut(&mut nodes[s]).slot(vrs.0);
+    let to = T::inputs(&mut nodes[e]).slot(vrs.1);
+    T::links_mut(&mut nodes[e]).push(link(from, to));
+}
+
+/// A value type the master exchanges (Real, Integer, Boolean, String): where its buffers and
+/// links are on a node and the slave calls that move them, so that each exchange is written
+/// once for the four types.
+pub(crate) trait Exchanged: Clone + Default + PartialEq + Sized {
+    /// The connections of this type that end at `node`.
+    fn links(node: &Node) -> &[Link];
+    /// The same, to add one.
+    fn links_mut(node: &mut Node) -> &mut Vec<Link>;
+    /// `node`'s output buffer of this type, to add a slot.
+    fn outputs_mut(node: &mut Node) -> &mut Batch<Self>;
+    /// `node`'s input buffer of this type.
+    fn inputs(node: &mut Node) -> &mut Batch<Self>;
+    /// `node`'s output buffer of this type.
+    fn outputs(node: &Node) -> &Batch<Self>;
+    /// Push the input buffer into the slave (nothing when it is empty).
+    fn set(node: &mut Node) -> Result<(), FmuError>;
+    /// Read the output buffer from the slave (nothing when it is empty).
+    fn get(node: &mut Node) -> Result<(), FmuError>;
+    /// Copy `value` into `slot`; true if it changed it.
+    fn store(slot: &mut Self, value: &Self) -> bool {
+        let changed = slot != value;
+        if changed {
+            slot.clone_from(value);
+        }
+        changed
+    }
+}
+
+/// The four [`Exchanged`] types: value type, links, input and output buffers, slave calls.
+macro_rules! exchanged {
+    ($($t:ident: $links:ident $in:ident $out:ident $set:ident $get:ident;)*) => {$(
+        impl Exchanged for $t {
+            fn links(node: &Node) -> &[Link] {
+                &node.$links
+            }
+            fn links_mut(node: &mut Node) -> &mut Vec<Link> {
+                &mut node.$links
+            }
+            fn outputs_mut(node: &mut Node) -> &mut Batch<Self> {
+                &mut node.$out
+            }
+            fn inputs(node: &mut Node) -> &mut Batch<Self> {
+                &mut node.$in
+            }
+            fn outputs(node: &Node) -> &Batch<Self> {
+                &node.$out
+            }
+            fn set(node: &mut Node) -> Result<(), FmuError> {
+                let batch = &node.$in;
+                if batch.vrs.is_empty() {
+                    return Ok(());
+                }
+                node.slave.$set(&batch.vrs, &batch.values)
+            }
+            fn get(node: &mut Node) -> Result<(), FmuError> {
+                let batch = &mut node.$out;
+                if batch.vrs.is_empty() {
+                    return Ok(());
+                }
+                node.slave.$get(&batch.vrs, &mut batch.values)
+            }
+            exchanged!(@store $t);
+        }
+    )*};
+    // Bitwise, so that a NaN that stays NaN counts as settled.
+    (@store f64) => {
+        fn store(slot: &mut f64, value: &f64) -> bool {
+            let changed = slot.to_bits() != value.to_bits();
+            *slot = *value;
+            changed
+        }
+    };
+    (@store $t:ident) => {};
+}
+
+exchanged! {
+    f64: links_real in_real out_real set_real get_real;
+    i32: links_int in_int out_int set_integer get_integer;
+    bool: links_bool in_bool out_bool set_boolean get_boolean;
+    String: links_str in_str out_str set_string get_string;
 }
 
 /// A recorded column: node, type and output slot.
@@ -333,27 +380,12 @@ pub(crate) fn wire(
             from,
             to,
         };
+        let vrs = (start.value_reference, end.value_reference);
         match start.data_type {
-            DataType::Real => {
-                let from = nodes[s].out_real.slot(start.value_reference);
-                let to = nodes[e].in_real.slot(end.value_reference);
-                nodes[e].links_real.push(link(from, to));
-            }
-            DataType::Integer => {
-                let from = nodes[s].out_int.slot(start.value_reference);
-                let to = nodes[e].in_int.slot(end.value_reference);
-                nodes[e].links_int.push(link(from, to));
-            }
-            DataType::Boolean => {
-                let from = nodes[s].out_bool.slot(start.value_reference);
-                let to = nodes[e].in_bool.slot(end.value_reference);
-                nodes[e].links_bool.push(link(from, to));
-            }
-            DataType::String => {
-                let from = nodes[s].out_str.slot(start.value_reference);
-                let to = nodes[e].in_str.slot(end.value_reference);
-                nodes[e].links_str.push(link(from, to));
-            }
+            DataType::Real => connect::<f64>(nodes, (s, e), vrs, link),
+            DataType::Integer => connect::<i32>(nodes, (s, e), vrs, link),
+            DataType::Boolean => connect::<bool>(nodes, (s, e), vrs, link),
+            DataType::String => connect::<String>(nodes, (s, e), vrs, link),
         }
     }
     let mut wanted: Vec<(usize, String)> = Vec::new();

@@ -5,10 +5,8 @@
 //! Run: `cargo run --release -p bridge-fe-model --example benchmark [nx ny modes] [tbeam]`
 //! (`tbeam`: the detailed T-beam model, 6 DOFs per node, e.g. `40 40 20 tbeam` ≈ 10,000 DOFs).
 
-use bridge_fe_model::element::{PlateMaterial, bfs_matrices};
 use bridge_fe_model::{
-    DeckModel, EigenSettings, FeParams, Mesh, MovingLoadSolver, PointLoad, TBeamSection,
-    assemble_tbeam, assemble_uniform, lowest_modes,
+    DeckModel, EigenSettings, FeParams, MovingLoadSolver, PointLoad, TBeamSection, lowest_modes,
 };
 use std::time::Instant;
 
@@ -40,30 +38,13 @@ fn main() {
         },
         ..FeParams::default()
     };
-    let d = &params.deck;
-    let r = d.validate().unwrap();
     println!(
         "rss at start: {:.1} MiB",
         peak_rss_mib().unwrap_or(f64::NAN)
     );
 
     let t = Instant::now();
-    let (mesh, k, m) = match params.model {
-        DeckModel::OrthotropicPlate => {
-            let mesh = Mesh::new(d.a, d.b, nx, ny).unwrap();
-            let mat = PlateMaterial {
-                dx: r.dx,
-                dy: r.dy,
-                d1: r.d1,
-                dxy: r.dxy,
-                mass_per_area: d.mass_per_area(),
-            };
-            let (ke, me) = bfs_matrices(&mat, mesh.hx(), mesh.hy());
-            let (k, m) = assemble_uniform(&mesh, &ke, &me);
-            (mesh, k, m)
-        }
-        DeckModel::TBeam(s) => assemble_tbeam(&s, d, nx, ny).unwrap(),
-    };
+    let (mesh, k, m) = params.assemble().unwrap();
     let t_asm = t.elapsed();
     println!(
         "mesh {nx} × {ny}: {} node DOFs, {} equations, K has {} stored entries",

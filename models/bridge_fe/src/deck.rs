@@ -50,6 +50,34 @@ pub struct FeDeck {
     iterations: usize,
 }
 
+impl FeParams {
+    /// The mesh and the assembled stiffness and mass matrices of the deck model (the
+    /// orthotropic plate's BFS elements, or the T-beam model).
+    ///
+    /// # Errors
+    /// A deck parameter or mesh size that is out of range.
+    pub fn assemble(&self) -> Result<(Mesh, SymmetricMatrix, SymmetricMatrix), FeError> {
+        let d = &self.deck;
+        match self.model {
+            DeckModel::OrthotropicPlate => {
+                let rigidities = d.validate()?;
+                let mesh = Mesh::new(d.a, d.b, self.nx, self.ny)?;
+                let mat = PlateMaterial {
+                    dx: rigidities.dx,
+                    dy: rigidities.dy,
+                    d1: rigidities.d1,
+                    dxy: rigidities.dxy,
+                    mass_per_area: d.mass_per_area(),
+                };
+                let (ke, me) = bfs_matrices(&mat, mesh.hx(), mesh.hy());
+                let (k, m) = assemble_uniform(&mesh, &ke, &me);
+                Ok((mesh, k, m))
+            }
+            DeckModel::TBeam(section) => assemble_tbeam(&section, d, self.nx, self.ny),
+        }
+    }
+}
+
 impl FeDeck {
     /// Check `params`, mesh, assemble, factor and find the lowest `params.modes` modes.
     ///
@@ -68,22 +96,7 @@ impl FeDeck {
         params.check_sizes()?;
         let rigidities = params.deck.validate()?;
         let d = &params.deck;
-        let (mesh, k, m) = match params.model {
-            DeckModel::OrthotropicPlate => {
-                let mesh = Mesh::new(d.a, d.b, params.nx, params.ny)?;
-                let mat = PlateMaterial {
-                    dx: rigidities.dx,
-                    dy: rigidities.dy,
-                    d1: rigidities.d1,
-                    dxy: rigidities.dxy,
-                    mass_per_area: d.mass_per_area(),
-                };
-                let (ke, me) = bfs_matrices(&mat, mesh.hx(), mesh.hy());
-                let (k, m) = assemble_uniform(&mesh, &ke, &me);
-                (mesh, k, m)
-            }
-            DeckModel::TBeam(section) => assemble_tbeam(&section, d, params.nx, params.ny)?,
-        };
+        let (mesh, k, m) = params.assemble()?;
         let k_factor = k.cholesky()?;
         let pairs = lowest_modes(&k, &m, &k_factor, params.modes, settings)?;
         let nm = params.modes;

@@ -92,21 +92,29 @@ impl RoadProfile {
             })
     }
 
-    /// Elevation (m, up) of `track` at `x` (m) by linear interpolation; the stored sample
-    /// itself at a sample position. x outside [x_start, x_end] (or NaN) is an error.
-    pub fn elevation(&self, track: usize, x: f64) -> Result<f64, RoadError> {
+    /// The samples of `track`, `x` in sample spacings from the start, and the sample `x` is
+    /// (snapped when it is one up to rounding, so that sample positions give the stored
+    /// value bit for bit: the snap moves x by < 1e-15 λ relative). x outside
+    /// [x_start, x_end] (or NaN) is an error.
+    fn locate(&self, track: usize, x: f64) -> Result<(&[f64], f64, Option<usize>), RoadError> {
         let z = self.samples(track)?;
         let (start, end) = (self.params.x_start, self.x_end);
         if !(x >= start && x <= end) {
             return Err(RoadError::OutOfRange { x, start, end });
         }
         let u = (x - start) / self.spacing;
-        let last = z.len() - 1;
-        // Snap to a sample when x is one up to rounding, so sample positions return the
-        // stored value bit for bit (the snap moves x by < 1e-15 λ relative).
         let r = u.round();
-        if (u - r).abs() <= 4.0 * f64::EPSILON * r.max(1.0) {
-            return Ok(z[(r as usize).min(last)]);
+        let sample = ((u - r).abs() <= 4.0 * f64::EPSILON * r.max(1.0)).then_some(r as usize);
+        Ok((z, u, sample))
+    }
+
+    /// Elevation (m, up) of `track` at `x` (m) by linear interpolation; the stored sample
+    /// itself at a sample position. x outside [x_start, x_end] (or NaN) is an error.
+    pub fn elevation(&self, track: usize, x: f64) -> Result<f64, RoadError> {
+        let (z, u, sample) = self.locate(track, x)?;
+        let last = z.len() - 1;
+        if let Some(r) = sample {
+            return Ok(z[r.min(last)]);
         }
         let i = (u.floor() as usize).min(last - 1);
         let t = u - i as f64;
@@ -117,22 +125,13 @@ impl RoadProfile {
     /// segment ahead of `x` when `forward`, else of the one behind (they differ only at a
     /// sample, where the profile has a kink). x outside [x_start, x_end] is an error.
     pub fn slope(&self, track: usize, x: f64, forward: bool) -> Result<f64, RoadError> {
-        let z = self.samples(track)?;
-        let (start, end) = (self.params.x_start, self.x_end);
-        if !(x >= start && x <= end) {
-            return Err(RoadError::OutOfRange { x, start, end });
-        }
-        let u = (x - start) / self.spacing;
-        let last = z.len() - 1;
-        let r = u.round();
-        let at_sample = (u - r).abs() <= 4.0 * f64::EPSILON * r.max(1.0);
-        let i = if at_sample {
-            let r = r as usize;
-            if forward { r } else { r.saturating_sub(1) }
-        } else {
-            u.floor() as usize
+        let (z, u, sample) = self.locate(track, x)?;
+        let i = match sample {
+            Some(r) if forward => r,
+            Some(r) => r.saturating_sub(1),
+            None => u.floor() as usize,
         };
-        let i = i.min(last - 1);
+        let i = i.min(z.len() - 2);
         Ok((z[i + 1] - z[i]) / self.spacing)
     }
 

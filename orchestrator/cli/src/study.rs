@@ -41,7 +41,7 @@ const COST_LIMIT_SECONDS: f64 = 3600.0;
     Units: speeds take a unit (60km/h, 40mph, 27.8m/s), a bare number is mph; lengths take a \
     unit (112.5ft, 34.29m, 6.96in, 580mm, 58cm), a bare number is metres; every other value \
     is SI (N·m, kg/m³, N·s/m, s). The report's tables, plots and CSV headers are in --units \
-    (si: mm, kN, kN·m; us: in, kip, kip·ft).\n\
+    (si: mm, kN, kN·m, km/h; us: in, kip, kip·ft, mph), its text too.\n\
     Before anything runs, the deck and the vehicles are set against real bridges and \
     vehicles (fundamental frequency against span, static deflection over span, mass, the \
     vehicle's frequencies and axle loads): an implausible one is refused with the likely \
@@ -86,8 +86,8 @@ pub(crate) struct Args {
     /// ISO 8608 road class, A (very good) to H: `road.iso_class`.
     #[arg(long, value_name = "A-H", value_parser = parse_iso_class)]
     iso_class: Option<char>,
-    /// Unit system of the report's tables, plots and CSV headers: si (mm, kN, kN·m) or us
-    /// (in, kip, kip·ft): `units`.
+    /// Unit system of the report's text, tables, plots and CSV headers: si (mm, kN, kN·m,
+    /// km/h) or us (in, kip, kip·ft, mph): `units`.
     #[arg(long, value_enum)]
     units: Option<UnitsArg>,
     /// Bridge unit: plate, fe, beam, or both (plate and FE side by side); the deck data carry
@@ -150,9 +150,9 @@ pub(crate) struct Args {
 /// `--units`.
 #[derive(Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
 enum UnitsArg {
-    /// mm, kN, kN·m (CSV files: m, N, N·m).
+    /// mm, kN, kN·m, km/h (CSV files: m, N, N·m).
     Si,
-    /// in, kip, kip·ft.
+    /// in, kip, kip·ft, mph.
     Us,
 }
 

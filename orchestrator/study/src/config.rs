@@ -216,8 +216,8 @@ pub struct StudyConfig {
     /// A2.4.4.2.1 gives 3.5 for ballasted railway track, 5 for direct fastening; A2.4.3.2 0.7
     /// for a footbridge's vertical comfort.
     pub acceleration_limit: f64,
-    /// Unit system of the report's tables, plots and CSV headers: "si" (mm, kN, kN·m; the CSV
-    /// files in m, N, N·m) or "us" (in, kip, kip·ft).
+    /// Unit system of the report's text, tables, plots and CSV headers: "si" (mm, kN, kN·m,
+    /// km/h; the CSV files in m, N, N·m) or "us" (in, kip, kip·ft, mph).
     pub units: crate::units::UnitSystem,
     /// Refuse a deck or vehicle outside the ranges of real bridges and vehicles (fundamental
     /// frequency against span, static deflection over span, mass, the vehicle's frequencies

@@ -10,7 +10,7 @@
 //! dissertation's study is in mph, and its study files and command lines stay valid. The study
 //! keeps speeds in mph (its case names and tables), converted once here.
 
-use us_customary::{FOOT, INCH, KIP, MPH};
+use us_customary::{FOOT, G, INCH, KIP, LBF, MPH};
 
 /// The unit system of the report's tables, plots and CSV headers (`units` of the study file,
 /// `--units`). Inside the study every value stays SI; only what is shown converts.
@@ -27,10 +27,10 @@ use us_customary::{FOOT, INCH, KIP, MPH};
 )]
 #[serde(rename_all = "lowercase")]
 pub enum UnitSystem {
-    /// mm, kN, kN·m in tables and plots; the CSV files in m, N, N·m.
+    /// mm, kN, kN·m, km/h in the text, tables and plots; the CSV files in m, N, N·m.
     #[default]
     Si,
-    /// in, kip, kip·ft in tables, plots and the CSV files.
+    /// in, kip, kip·ft, mph in the text, tables, plots and the CSV files.
     Us,
 }
 
@@ -113,6 +113,61 @@ impl UnitSystem {
             UnitSystem::Us => Shown {
                 unit: "ft",
                 size: FOOT,
+            },
+        }
+    }
+
+    /// Speeds: km/h or mph. The study keeps speeds in mph, so this `size` is in mph (1 km/h
+    /// is 0.621 mph), not in m/s.
+    pub fn speed(self) -> Shown {
+        match self {
+            UnitSystem::Si => Shown {
+                unit: "km/h",
+                size: 1000.0 / 3600.0 / MPH,
+            },
+            UnitSystem::Us => Shown {
+                unit: "mph",
+                size: 1.0,
+            },
+        }
+    }
+
+    /// A speed (mph) in this system's unit as the tables print it, without the unit: its own
+    /// digits up to two decimals ([`speed_text`]).
+    pub fn speed_text(self, mph: f64) -> String {
+        speed_text(self.speed().of(mph))
+    }
+
+    /// Speeds (mph) as prose gives them: `64.37, 72.42 km/h`.
+    pub fn speeds_text(self, mph: &[f64]) -> String {
+        let list: Vec<String> = mph.iter().map(|&v| self.speed_text(v)).collect();
+        format!("{} {}", list.join(", "), self.speed().unit)
+    }
+
+    /// Dampings (a tire's, a suspension's): kN·s/m or lbf·s/in.
+    pub fn damping(self) -> Shown {
+        match self {
+            UnitSystem::Si => Shown {
+                unit: "kN·s/m",
+                size: 1e3,
+            },
+            UnitSystem::Us => Shown {
+                unit: "lbf·s/in",
+                size: LBF / INCH,
+            },
+        }
+    }
+
+    /// Mass per area of a deck: kg/m² or lb/ft².
+    pub fn area_mass(self) -> Shown {
+        match self {
+            UnitSystem::Si => Shown {
+                unit: "kg/m²",
+                size: 1.0,
+            },
+            UnitSystem::Us => Shown {
+                unit: "lb/ft²",
+                size: LBF / G / (FOOT * FOOT),
             },
         }
     }
@@ -343,5 +398,8 @@ mod tests {
         assert_eq!(speed_text(parse_speed("60km/h").unwrap()), "37.28");
         assert_eq!(speed_text(40.0), "40");
         assert_eq!(speed_text(42.5), "42.5");
+        assert_eq!(UnitSystem::Si.speed_text(40.0), "64.37");
+        assert_eq!(UnitSystem::Us.speeds_text(&[40.0, 45.0]), "40, 45 mph");
+        assert!((UnitSystem::Us.area_mass().of(424.0) - 86.84).abs() < 0.01);
     }
 }

@@ -103,18 +103,20 @@ fn terminal_table_has_every_coupling_and_speed() {
     ] {
         assert!(table.contains(needle), "{needle} missing from\n{table}");
     }
-    // Seeds 1 and 2 at 40 mph: w = 6.5 and 6.6 mm over a 5 mm static value: mean 31 %,
-    // max 32 %, 90th percentile 31.8 %.
+    // Seeds 1 and 2 at 40 mph (64.37 km/h): w = 6.5 and 6.6 mm over a 5 mm static value:
+    // mean 31 %, max 32 %, 90th percentile 31.8 %.
     assert!(
-        table.contains("     40      6.550      5.000     31.00     32.00     31.80"),
+        table.contains("   km/h ")
+            && table.contains("  64.37      6.550      5.000     31.00     32.00     31.80"),
         "{table}"
     );
-    // The same in US units: inches.
+    // The same in US units: inches and mph.
     let mut us = synthetic();
     us.config.units = bridge_study::units::UnitSystem::Us;
     let table = terminal_table(&us);
     assert!(
         table.contains("w_max in")
+            && table.contains("    mph ")
             && table.contains("     40     0.2579     0.1969     31.00     32.00     31.80"),
         "{table}"
     );
@@ -163,6 +165,69 @@ fn report_files_are_written_and_self_contained() {
     );
 }
 
+/// Two speeds of the tire-damping side study give two numbers, each at its own speed.
+#[test]
+fn the_tire_damping_sentence_is_per_speed() {
+    let mut results = synthetic();
+    results.tire_damping.as_mut().unwrap().rows = vec![
+        (Coupling::TwoWay, 40.0, 0.25, 0.24),
+        (Coupling::OneWay, 40.0, 0.5, 0.3),
+        (Coupling::TwoWay, 65.0, 0.1, 0.12),
+        (Coupling::OneWay, 65.0, 0.2, 0.4),
+    ];
+    let sentence = bridge_study::report::tire_damping_text(&results).unwrap();
+    assert!(
+        sentence.contains(
+            "at 64.37 km/h two-way 25.0 % → 24.0 %, one-way 50.0 % → 30.0 %; at 104.61 km/h \
+             two-way 10.0 % → 12.0 %, one-way 20.0 % → 40.0 %."
+        ),
+        "{sentence}"
+    );
+    results.config.units = bridge_study::units::UnitSystem::Us;
+    let sentence = bridge_study::report::tire_damping_text(&results).unwrap();
+    assert!(sentence.contains("at 40 mph two-way") && sentence.contains("; at 65 mph two-way"));
+}
+
+/// With `--units us` the prose, the tables and the plots of the page speak in, kip, kip·ft,
+/// ft, mph and lb/ft²: no SI unit of the unit system is left but in the study's own inputs
+/// (`--set bridge.density=… (kg/m³)`) and the road's and the accelerations' units.
+#[test]
+fn us_units_reach_the_prose_and_every_speed() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut results = synthetic();
+    results.config.units = bridge_study::units::UnitSystem::Us;
+    let about = Provenance {
+        version: "9.9.9".into(),
+        date: "2026-12-22 14:00 UTC".into(),
+        command_line: "cosim study --units us".into(),
+    };
+    let files = write_report(&results, dir.path(), &about).unwrap();
+    let html = std::fs::read_to_string(&files.html).unwrap();
+    let table = terminal_table(&results);
+    for text in [&html, &table] {
+        for si in [" mm", "km/h", " kN", "kg/m²", " m)", " m:"] {
+            let at = text.find(si).map(|i| &text[i.saturating_sub(80)..i + 20]);
+            assert!(at.is_none(), "{si} left in the US report: {at:?}");
+        }
+    }
+    for needle in [
+        "speed (mph)",
+        "5 mph crawl (the dissertation's static): 0.1976 in",
+        "87 lb/ft²",
+        "0.1969 in, by the modal static sum",
+        "at 40 mph one-way",
+        "at x = 75.13 ft",
+        "0.03580 in for 10.0 kip",
+    ] {
+        assert!(
+            html.contains(needle) || table.contains(needle),
+            "{needle} missing"
+        );
+    }
+    let svg = std::fs::read_to_string(dir.path().join("impact_vs_speed.svg")).unwrap();
+    assert!(svg.contains(">speed (mph)</text>") && !svg.contains("km/h"));
+}
+
 #[test]
 fn the_headline_leads_with_two_way_against_both_codes() {
     let sentences = headline(&synthetic());
@@ -196,7 +261,7 @@ fn the_headline_leads_with_two_way_against_both_codes() {
     );
     assert!(
         sentences[2].contains(
-            "Flagged resonant (≥ 7.5 deck cycles while the truck is on the deck): 40 mph."
+            "Flagged resonant (≥ 7.5 deck cycles while the truck is on the deck): 64.37 km/h."
         ),
         "{}",
         sentences[2]
@@ -312,7 +377,7 @@ fn the_report_explains_the_deck_mass_and_plots_both_decks() {
         ),
         "<b>2.60 Hz</b> for the FE T-beam model".to_owned(),
         "the plate's 3.64 Hz lies within 15 % of the truck's 3.50 Hz mode and completes 7.5 \
-         cycles during crossings below 46 mph"
+         cycles during crossings below 75 km/h"
             .to_owned(),
         "the FE deck's 2.60 Hz has no truck mode within 15 % of it".to_owned(),
         format!(

@@ -48,7 +48,7 @@ fn a_reduced_study_writes_the_whole_report() {
     // quasi-static crossing at 5 mph with 2 % damping excites the 3.6 Hz deck very little.
     let crawl_line = stdout
         .lines()
-        .find(|l| l.contains("mph crawl"))
+        .find(|l| l.contains("crawl (the dissertation's static)"))
         .expect("crawl line");
     let offset: f64 = crawl_line
         .rsplit_once(", ")
@@ -331,7 +331,8 @@ fn resonant_one_way_cases_are_flagged() {
     ]);
     let flagged: Vec<&str> = stdout.lines().filter(|l| l.ends_with("resonant")).collect();
     assert_eq!(flagged.len(), 1, "{stdout}");
-    assert!(flagged[0].trim_start().starts_with("40 "), "{stdout}");
+    // 40 mph in the table's km/h.
+    assert!(flagged[0].trim_start().starts_with("64.37 "), "{stdout}");
     assert!(stdout.contains("Flagged resonant"), "{stdout}");
 }
 

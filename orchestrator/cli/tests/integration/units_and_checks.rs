@@ -81,9 +81,10 @@ fn speeds_take_units_run_once_and_print_unrounded() {
         stderr.contains("speed 40 mph is listed more than once: it runs once"),
         "{stderr}"
     );
+    // The tables show speeds in the unit system's unit (SI: km/h), unrounded.
     assert!(
-        stdout.contains("  37.28 "),
-        "60 km/h is 37.28 mph:\n{stdout}"
+        stdout.contains("  64.37 ") && stdout.contains("     60 "),
+        "40 mph is 64.37 km/h, 60 km/h stays 60:\n{stdout}"
     );
     assert!(stdout.contains("ISO 8608 class A"), "{stdout}");
     let summary = std::fs::read_to_string(out.join("summary.csv")).unwrap();
@@ -105,6 +106,11 @@ fn us_units_reach_the_tables_and_the_csv_headers() {
         "{stdout}"
     );
     assert!(!stdout.contains("w_max mm"), "{stdout}");
+    // Speeds in mph, the prose in inches too.
+    assert!(
+        stdout.contains("    mph ") && stdout.contains("in at the worst position"),
+        "{stdout}"
+    );
     let read = |name: &str| std::fs::read_to_string(out.path().join(name)).unwrap();
     let summary = read("summary.csv");
     assert!(

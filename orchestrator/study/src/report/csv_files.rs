@@ -14,7 +14,7 @@ use crate::contact::{AxleContact, LiftOff};
 use crate::recorder::left_tire;
 use crate::report::ReportError;
 use crate::results::StudyResults;
-use crate::units::{Shown, UnitSystem};
+use crate::units::Shown;
 
 /// A CSV writer on a file created without following a link at its name.
 fn writer(path: &Path) -> Result<csv::Writer<std::fs::File>, ReportError> {
@@ -43,14 +43,15 @@ fn rows(
     Ok(path)
 }
 
-/// The CSV unit of a recorded load effect by its variable (`bridge.M_sec[2]`): deflection
-/// `w`, moment `M`, shear `V`; an acceleration `a` stays in m/s² (the limits' unit).
-fn effect_unit(units: UnitSystem, effect: &str) -> Shown {
+/// The unit of a recorded load effect by its variable (`bridge.M_sec[2]`), one of
+/// `(deflection, moment, force)`: deflection `w`, moment `M`, shear `V`; an acceleration `a`
+/// stays in m/s² (the limits' unit).
+pub(crate) fn effect_unit(effect: &str, (w, m, v): (Shown, Shown, Shown)) -> Shown {
     let variable = effect.rsplit('.').next().unwrap_or(effect);
     match variable.chars().next() {
-        Some('w') => units.csv_deflection(),
-        Some('M') => units.csv_moment(),
-        Some('V') => units.csv_force(),
+        Some('w') => w,
+        Some('M') => m,
+        Some('V') => v,
         _ => Shown {
             unit: "m/s²",
             size: 1.0,
@@ -246,7 +247,14 @@ pub(crate) fn write_all(
             "unit",
         ],
         results.effect_rows().into_iter().map(|r| {
-            let shown = effect_unit(units, r.effect);
+            let shown = effect_unit(
+                r.effect,
+                (
+                    units.csv_deflection(),
+                    units.csv_moment(),
+                    units.csv_force(),
+                ),
+            );
             let or_empty = |v: Option<f64>| v.map(|v| v.to_string()).unwrap_or_default();
             vec![
                 r.case.name.clone(),

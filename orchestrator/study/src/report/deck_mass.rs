@@ -27,11 +27,14 @@ fn fundamentals(results: &StudyResults) -> (Option<f64>, Option<f64>) {
 fn in_step(config: &StudyConfig, deck_hz: f64, truck_hz: &[f64]) -> String {
     let length = config.vehicle_length();
     let up_to = deck_hz * (config.length() + length) / MIN_CYCLES / MPH;
+    let speed = config.units.speed();
     match mode_in_step(deck_hz, truck_hz) {
         Some(f) => format!(
             "{deck_hz:.2} Hz lies within {:.0} % of the truck's {f:.2} Hz mode and completes \
-             {MIN_CYCLES} cycles during crossings below {up_to:.0} mph",
-            100.0 * BAND
+             {MIN_CYCLES} cycles during crossings below {:.0} {}",
+            100.0 * BAND,
+            speed.of(up_to),
+            speed.unit
         ),
         None => format!(
             "{deck_hz:.2} Hz has no truck mode within {:.0} % of it",
@@ -56,19 +59,20 @@ pub(crate) fn section(h: &mut String, results: &StudyResults) {
         return;
     };
     let (plate_f1, fe_f1) = fundamentals(results);
+    let area_mass = config.units.area_mass();
     let _ = write!(
         h,
         "<h2 id=\"deck_mass\">Deck mass</h2><p>The dissertation's plate (chapter VII: h = {:.2} ft, \
-         ρ = {:.3} slug/ft³) carries the mass of the slab alone, ρh = <b>{:.0} kg/m²</b>, \
+         ρ = {:.3} slug/ft³) carries the mass of the slab alone, ρh = <b>{}</b>, \
          while its rigidities D<sub>x</sub>, D<sub>y</sub>, H are those of the whole T-beam \
          section, girders included. The section's own mass (slab, girder webs and \
-         diaphragms smeared over the deck) is <b>{:.0} kg/m²</b>, {:.2} times as much. A \
+         diaphragms smeared over the deck) is <b>{}</b>, {:.2} times as much. A \
          plate's frequencies scale as 1/√(ρh): this plate's fundamental is <b>{:.2} Hz</b> \
          with the slab's mass and <b>{:.2} Hz</b> with the section's",
         deck.h / FOOT,
         deck.rho / SLUG_PER_FT3,
-        mass.plate_per_area,
-        mass.section_per_area,
+        area_mass.text(mass.plate_per_area, 0),
+        area_mass.text(mass.section_per_area, 0),
         mass.section_per_area / mass.plate_per_area,
         mass.plate_f1,
         mass.plate_f1_section_mass,

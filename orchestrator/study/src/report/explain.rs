@@ -16,12 +16,9 @@ pub(crate) const CLOSE: f64 = 0.02;
 /// smears girders in (the section's mass is `--set bridge.density=4647.8`).
 pub(crate) const SLAB_DENSITY_MAX: f64 = 2600.0;
 
-fn list(speeds: &[f64]) -> String {
-    speeds
-        .iter()
-        .map(|v| format!("{v}"))
-        .collect::<Vec<_>>()
-        .join(", ")
+/// Speeds (mph) in the study's unit: `64.37, 72.42 km/h`.
+fn list(results: &StudyResults, speeds: &[f64]) -> String {
+    results.config.units.speeds_text(speeds)
 }
 
 /// The margin of [`resonance::exceeds_two_way`] in words.
@@ -66,14 +63,14 @@ pub(crate) fn one_way(results: &StudyResults, s: &Summary, two_way: Option<&Summ
         .collect();
     if let (Some(f1), Some(ft), false) = (deck_hz, mode, resonant.is_empty()) {
         return format!(
-            " because at {} mph the truck on the rigid road bounces at its own {ft:.2} Hz mode \
+            " because at {} the truck on the rigid road bounces at its own {ft:.2} Hz mode \
              whatever the deck does, within {band:.0} % of the deck's {f1:.2} Hz, and the \
              one-way impact there exceeds the two-way by more than {}: the deck is driven in \
              resonance; with the deck's motion fed back (two-way) the pair detunes. Flagged \
-             resonant (≥ {MIN_CYCLES} deck cycles while the truck is on the deck): {} mph.",
-            list(&resonant),
+             resonant (≥ {MIN_CYCLES} deck cycles while the truck is on the deck): {}.",
+            list(results, &resonant),
             margin_text(),
-            list(&resonant)
+            list(results, &resonant)
         );
     }
     let reason = match (deck_hz, mode) {
@@ -93,9 +90,9 @@ pub(crate) fn one_way(results: &StudyResults, s: &Summary, two_way: Option<&Summ
             } else {
                 format!(
                     "the truck's {ft:.2} Hz mode lies within {band:.0} % of the deck's {f1:.2} Hz \
-                     and the crossings at {} mph last {MIN_CYCLES} deck cycles, but their \
+                     and the crossings at {} last {MIN_CYCLES} deck cycles, but their \
                      one-way impact does not exceed the two-way by {}",
-                    list(&in_step),
+                    list(results, &in_step),
                     margin_text()
                 )
             }
@@ -182,14 +179,15 @@ pub(crate) fn deck_mass(results: &StudyResults) -> Option<String> {
     if mass.plate_per_area >= mass.section_per_area {
         return None;
     }
+    let area_mass = config.units.area_mass();
     Some(format!(
-        "Deck mass: this plate carries {:.0} kg/m², the slab's alone, while its rigidities are \
-         the whole T-beam section's, whose own mass is {:.0} kg/m²; with the section's mass its \
+        "Deck mass: this plate carries {}, the slab's alone, while its rigidities are \
+         the whole T-beam section's, whose own mass is {}; with the section's mass its \
          fundamental falls from {:.2} to {:.2} Hz and the speeds in step with the truck move, \
          so these impacts rest on that choice (section \"Deck mass\"; \
          --set bridge.density={:.1} runs the section's mass).",
-        mass.plate_per_area,
-        mass.section_per_area,
+        area_mass.text(mass.plate_per_area, 0),
+        area_mass.text(mass.section_per_area, 0),
         mass.plate_f1,
         mass.plate_f1_section_mass,
         mass.section_rho(config)
@@ -200,7 +198,6 @@ pub(crate) fn deck_mass(results: &StudyResults) -> Option<String> {
 /// explained by the vehicle's own tire forces and damping; none when it did not run.
 pub(crate) fn vehicle_crawl(results: &StudyResults) -> Option<String> {
     let static_w = results.static_reference.deflection;
-    let mph = results.config.crawl_mph;
     if results.vehicle_crawl.is_empty() {
         return None;
     }
@@ -243,8 +240,9 @@ pub(crate) fn vehicle_crawl(results: &StudyResults) -> Option<String> {
                 )
             }
             Some(c) => format!(
-                "its tires ({c:.0} N·s/m per wheel) and suspension let the bounce the road \
-                 excites decay only slowly"
+                "its tires ({} per wheel) and suspension let the bounce the road excites \
+                 decay only slowly",
+                results.config.units.damping().text(c, 2)
             ),
             None => "its tires and suspension keep the bounce the road excites".to_owned(),
         };
@@ -255,8 +253,12 @@ pub(crate) fn vehicle_crawl(results: &StudyResults) -> Option<String> {
         )
     };
     Some(format!(
-        "{mph} mph crawl with the vehicle itself (first road realization): {} from static{constant}: \
+        "{} crawl with the vehicle itself (first road realization): {} from static{constant}: \
          the crawl with the vehicle is {why}.",
+        results
+            .config
+            .units
+            .speeds_text(&[results.config.crawl_mph]),
         parts.join(", ")
     ))
 }

@@ -74,10 +74,9 @@ pub fn headline(results: &StudyResults) -> Vec<String> {
         );
         out.push(format!(
             "Two-way coupling (vehicle–bridge interaction, the study's answer): impact {} at \
-             {}–{} mph, against AASHTO's {} and the LRFD allowance of {}: {verdict}.",
+             {}, against AASHTO's {} and the LRFD allowance of {}: {verdict}.",
             stats_text(s, p),
-            fmt_speed(config.speeds_mph.first()),
-            fmt_speed(config.speeds_mph.last()),
+            speed_span(config),
             crate::codes::standard_impact_text(config.span()),
             pct(LRFD_DYNAMIC_ALLOWANCE),
         ));
@@ -130,52 +129,57 @@ fn lift_off_text(results: &StudyResults) -> Option<String> {
     Some(format!(
         "Wheels left the road on the deck in {} case(s): the tires of {} were off the road \
          {} of its time on the deck ({worst_case}), the longest loss of contact {:.3} s over \
-         {:.2} m ({}, {long_case}). The dynamic factors of those cases come partly from \
+         {} ({}, {long_case}). The dynamic factors of those cases come partly from \
          wheels landing again, which a tire in permanent contact (the codes' picture) does \
          not have.",
         counts.join(", "),
         axle(worst_axle),
         pct(fraction),
         s,
-        m,
+        results.config.units.length().text(m, 2),
         axle(long_axle),
     ))
 }
 
-fn fmt_speed(v: Option<&f64>) -> String {
-    v.map(|&v| crate::units::speed_text(v)).unwrap_or_default()
+/// The speeds run, first to last, in the study's unit: `64.37–144.84 km/h`.
+pub(crate) fn speed_span(config: &StudyConfig) -> String {
+    let u = config.units;
+    let end = |v: Option<&f64>| v.map(|&v| u.speed_text(v)).unwrap_or_default();
+    format!(
+        "{}–{} {}",
+        end(config.speeds_mph.first()),
+        end(config.speeds_mph.last()),
+        u.speed().unit
+    )
 }
 
-/// One sentence on the tire-damping side study: how the impact moves with the other tire
-/// damping, per coupling (mean over its speeds), if it ran.
+/// One sentence on the tire-damping side study: per speed run (the resonant speeds, or the
+/// slowest), how the impact of each coupling moves with the other tire damping, if it ran.
 pub fn tire_damping_text(results: &StudyResults) -> Option<String> {
     let study = results.tire_damping.as_ref()?;
     if study.rows.is_empty() {
         return None;
     }
-    let mut parts = Vec::new();
-    for coupling in Coupling::ALL {
-        let rows: Vec<_> = study.rows.iter().filter(|r| r.0 == coupling).collect();
-        if rows.is_empty() {
-            continue;
-        }
-        let n = rows.len() as f64;
-        let own = rows.iter().map(|r| r.2).sum::<f64>() / n;
-        let other = rows.iter().map(|r| r.3).sum::<f64>() / n;
-        parts.push(format!("{coupling} {} → {}", pct(own), pct(other)));
-    }
-    let speeds: Vec<String> = {
-        let mut v: Vec<f64> = study.rows.iter().map(|r| r.1).collect();
-        v.sort_by(f64::total_cmp);
-        v.dedup();
-        v.iter().map(|&s| crate::units::speed_text(s)).collect()
-    };
+    let units = results.config.units;
+    let mut speeds: Vec<f64> = study.rows.iter().map(|r| r.1).collect();
+    speeds.sort_by(f64::total_cmp);
+    speeds.dedup();
+    let per_speed: Vec<String> = speeds
+        .iter()
+        .map(|&v| {
+            let parts: Vec<String> = Coupling::ALL
+                .iter()
+                .flat_map(|&c| study.rows.iter().filter(move |r| r.0 == c && r.1 == v))
+                .map(|r| format!("{} {} → {}", r.0, pct(r.2), pct(r.3)))
+                .collect();
+            format!("at {} {}", units.speeds_text(&[v]), parts.join(", "))
+        })
+        .collect();
     Some(format!(
-        "Tire damping: with {} instead of {}, the impact of the first road realization at {} \
-         mph (the resonant speeds, or the slowest) goes {}.",
+        "Tire damping: with {} instead of {}, the impact of the first road realization (at the \
+         resonant speeds, or the slowest) goes {}.",
         study.other,
         study.study,
-        speeds.join(", "),
-        parts.join(", ")
+        per_speed.join("; ")
     ))
 }

@@ -11,7 +11,7 @@ use crate::codes::{LRFD_DYNAMIC_ALLOWANCE, standard_impact};
 use crate::dissertation::{self, row_of};
 use crate::resonance;
 use crate::results::StudyResults;
-use crate::units::speed_text;
+use crate::units::UnitSystem;
 
 fn esc(text: &str) -> String {
     text.replace('&', "&amp;")
@@ -69,12 +69,11 @@ pub(crate) fn page(
     h.push_str("</div>\n");
     let _ = writeln!(
         h,
-        "<p>Span {}, speeds {}–{} mph, {} road realization(s) per speed; \
+        "<p>Span {}, speeds {}, {} road realization(s) per speed; \
          road: {}. The true static centre deflection under the truck's static wheel loads at \
          the worst position is <b>{}</b>; deck fundamental {}.</p>",
         config.units.length().text(config.span(), 2),
-        speed_text(config.speeds_mph.first().copied().unwrap_or(0.0)),
-        speed_text(config.speeds_mph.last().copied().unwrap_or(0.0)),
+        super::headline::speed_span(config),
         config.road.realizations,
         esc(&road_text(config)),
         w_unit.text(static_w, digits),
@@ -94,10 +93,11 @@ pub(crate) fn page(
     for &coupling in &config.couplings {
         let _ = writeln!(
             h,
-            "<table><caption>{coupling} coupling</caption><tr><th>speed (mph)</th>\
+            "<table><caption>{coupling} coupling</caption><tr>{}\
              <th>w<sub>max</sub> mean ({u})</th><th>static ({u})</th><th>impact mean (%)</th>\
              <th>std (%)</th><th>max (%)</th><th>p{:.0} (%)</th><th>AASHTO (%)</th>\
              <th>LRFD (%)</th><th>note</th></tr>",
+            speed_th(config.units),
             config.percentile,
             u = w_unit.unit
         );
@@ -106,7 +106,7 @@ pub(crate) fn page(
                 h,
                 "<tr><td>{}</td><td>{:.digits$}</td><td>{:.digits$}</td><td>{}</td>\
                  <td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
-                speed_text(s.speed_mph),
+                config.units.speed_text(s.speed_mph),
                 w_unit.of(s.deflection.mean),
                 w_unit.of(static_w),
                 percent(s.impact.mean),
@@ -182,22 +182,27 @@ pub(crate) fn page(
 /// The load effects (deflection, moment, shear at the monitor point and the sections) as
 /// dynamic factors, the peak acceleration against its limit, and the codes' factors.
 fn effects_section(h: &mut String, results: &StudyResults) {
-    h.push_str(
+    let units = results.config.units;
+    let _ = write!(
+        h,
         "<h2 id=\"effects\">Load effects and the codes</h2><p>Each effect's dynamic factor is \
          its peak magnitude in a case over its static value at the vehicles' worst position \
          (the deflection on the deck's own modes, the moment and the shear of the whole \
          cross-section by exact statics). Per coupling, the largest mean over the \
          realizations of a speed (every case in <code>effects.csv</code>):</p>\n<table>\
          <tr><th>coupling</th><th>effect</th><th>static</th><th>dynamic factor</th>\
-         <th>at mph</th></tr>\n",
+         <th>at ({})</th></tr>\n",
+        units.speed().unit
     );
     for (coupling, effect, mean, speed) in results.effect_summary() {
         let value = results.static_effect(&effect).unwrap_or(f64::NAN);
         let _ = writeln!(
             h,
-            "<tr><td>{coupling}</td><td><code>{}</code></td><td>{value:.4e}</td>\
-             <td>{mean:.3}</td><td>{speed}</td></tr>",
-            esc(&effect)
+            "<tr><td>{coupling}</td><td><code>{}</code></td><td>{}</td>\
+             <td>{mean:.3}</td><td>{}</td></tr>",
+            esc(&effect),
+            esc(&effect_text(units, &effect, value)),
+            units.speed_text(speed)
         );
     }
     h.push_str("</table>\n");
@@ -228,6 +233,18 @@ fn effects_section(h: &mut String, results: &StudyResults) {
     );
 }
 
+/// A load effect's static value in the study's units: `6.679 mm`, `3301.5 kN·m`.
+fn effect_text(units: UnitSystem, effect: &str, value: f64) -> String {
+    let shown =
+        super::csv_files::effect_unit(effect, (units.deflection(), units.moment(), units.force()));
+    let digits = if shown.unit == units.deflection().unit {
+        units.deflection_decimals()
+    } else {
+        1
+    };
+    shown.text(value, digits)
+}
+
 /// The deck in a title: the chapter VII T-beam deck, or the user's.
 fn deck_name(config: &crate::StudyConfig) -> String {
     config.bridge.text()
@@ -241,21 +258,31 @@ pub(crate) fn bridge_text(config: &crate::StudyConfig) -> String {
 /// The plate and the FE deck side by side, as the dissertation's table 25 sets its tables 23
 /// (plate) and 24 (FEM): static deflection and mean impact per speed and coupling.
 fn plate_and_fe_section(h: &mut String, plate: &StudyResults, fe: &StudyResults) {
+    let units = plate.config.units;
+    let (d, digits) = (units.deflection(), units.deflection_decimals() + 1);
     let (ps, fs) = (
         plate.static_reference.deflection,
         fe.static_reference.deflection,
     );
+    let (theirs_plate, theirs_fe) = (
+        dissertation::TABLE_23.static_in * INCH,
+        dissertation::TABLE_24.static_in * INCH,
+    );
     let _ = writeln!(
         h,
-        "<h2>Plate and finite elements side by side (table 25)</h2><p>Plate: {}. FE: {}.          Static centre deflection under the truck: plate {:.4} in, FE {:.4} in ({:+.1} %);          the dissertation's {} in (table 23, plate) and {} in (table 24, FEM, {:+.1} %). Each          impact is against its own deck's static value. The FE cases are in <code>fe/</code>          with their own report.</p>",
+        "<h2>Plate and finite elements side by side (table 25)</h2><p>Plate: {}. FE: {}. \
+         Static centre deflection under the truck: plate {}, FE {} ({:+.1} %); the \
+         dissertation's {} (table 23, plate) and {} (table 24, FEM, {:+.1} %). Each impact is \
+         against its own deck's static value. The FE cases are in <code>fe/</code> with their \
+         own report.</p>",
         esc(&bridge_text(&plate.config)),
         esc(&bridge_text(&fe.config)),
-        ps / INCH,
-        fs / INCH,
+        d.text(ps, digits),
+        d.text(fs, digits),
         100.0 * (fs / ps - 1.0),
-        dissertation::TABLE_23.static_in,
-        dissertation::TABLE_24.static_in,
-        100.0 * (dissertation::TABLE_24.static_in / dissertation::TABLE_23.static_in - 1.0)
+        d.text(theirs_plate, digits),
+        d.text(theirs_fe, digits),
+        100.0 * (theirs_fe / theirs_plate - 1.0)
     );
     let (plate_summaries, fe_summaries) = (plate.summaries(), fe.summaries());
     let mean = |summaries: &[crate::results::SpeedSummary], c: Coupling, speed: f64| {
@@ -265,13 +292,13 @@ fn plate_and_fe_section(h: &mut String, plate: &StudyResults, fe: &StudyResults)
             .map(|s| percent(s.impact.mean))
             .unwrap_or_else(|| "–".into())
     };
-    h.push_str("<table><tr><th>speed (mph)</th>");
+    let _ = write!(h, "<table><tr>{}", speed_th(units));
     for c in &plate.config.couplings {
         let _ = write!(h, "<th>{c}, plate (%)</th><th>{c}, FE (%)</th>");
     }
     h.push_str("<th>table 23, plate (%)</th><th>table 24, FEM (%)</th></tr>\n");
     for &speed in &plate.config.speeds_mph {
-        let _ = write!(h, "<tr><td>{}</td>", speed_text(speed));
+        let _ = write!(h, "<tr><td>{}</td>", units.speed_text(speed));
         for &c in &plate.config.couplings {
             let _ = write!(
                 h,
@@ -291,41 +318,53 @@ fn plate_and_fe_section(h: &mut String, plate: &StudyResults, fe: &StudyResults)
     h.push_str("</table>\n");
 }
 
+/// `<th>speed (km/h)</th>`: a table's speed column in the study's unit.
+fn speed_th(units: UnitSystem) -> String {
+    format!("<th>speed ({})</th>", units.speed().unit)
+}
+
 fn static_section(h: &mut String, results: &StudyResults) {
     let static_w = results.static_reference.deflection;
+    let units = results.config.units;
+    let (d, digits) = (units.deflection(), units.deflection_decimals());
+    // The dissertation's inches in the study's unit.
+    let theirs = |inches: f64| d.text(inches * INCH, digits + 1);
     let _ = write!(
         h,
         "<h2>Static reference</h2><p>Static wheel loads of the settled truck at the position \
-         that deflects the deck centre most (first axle at x = {:.2} m): {:.3} mm \
-         ({:.4} in), by the modal static sum of the deck's own modes ({}), the \
-         quasi-static limit of the dynamic solution. The dissertation's plate value is \
-         {} in (table 23) and its FEM value {} in (table 24).",
-        results.static_reference.front_at,
-        static_w * 1e3,
-        static_w / INCH,
+         that deflects the deck centre most (first axle at x = {}): {}, by the modal static \
+         sum of the deck's own modes ({}), the quasi-static limit of the dynamic solution. \
+         The dissertation's plate value is {} (table 23) and its FEM value {} (table 24).",
+        units.length().text(results.static_reference.front_at, 2),
+        d.text(static_w, digits),
         esc(&bridge_text(&results.config)),
-        dissertation::TABLE_23.static_in,
-        dissertation::TABLE_24.static_in
+        theirs(dissertation::TABLE_23.static_in),
+        theirs(dissertation::TABLE_24.static_in)
     );
     if let Some(crawl) = results.crawl_deflection {
         let _ = write!(
             h,
-            " The dissertation's {} mph crawl with the same loads gives {:.3} mm \
-             ({:+.2} % from the true static value).",
-            results.config.crawl_mph,
-            crawl * 1e3,
+            " The dissertation's {} crawl with the same loads gives {} ({:+.2} % from the true \
+             static value).",
+            units.speeds_text(&[results.config.crawl_mph]),
+            d.text(crawl, digits),
             100.0 * (crawl / static_w - 1.0)
         );
     }
     if let Some(sentence) = super::explain::vehicle_crawl(results) {
         let _ = write!(h, " {}", esc(&sentence));
     }
-    h.push_str(
+    let _ = writeln!(
+        h,
         " The dissertation's plate values are about 20 % below ours for every load case, \
          single loads included; since a load on the centre line cannot deflect the deck \
          centre less than the same load spread over the full width (the beam value \
-         PL³/(48 D<sub>x</sub> b), 0.0358 in for 10,000 lb), its 0.0321 in of table 14 is \
-         not consistent with the rigidities it states; its FEM (table 18: 0.0362 in) is.</p>\n",
+         PL³/(48 D<sub>x</sub> b), {} for {}), its {} of table 14 is not consistent with the \
+         rigidities it states; its FEM (table 18: {}) is.</p>",
+        theirs(0.0358),
+        units.force().text(10.0 * KIP, 1),
+        theirs(0.0321),
+        theirs(0.0362)
     );
     if !results.d1_sensitivity.is_empty() {
         h.push_str("<table><caption>Sensitivity to D1 (mean impact over all two-way and one-way cases)</caption><tr><th>D1 (N·m)</th><th>mean impact (%)</th></tr>\n");
@@ -345,13 +384,14 @@ fn side_study_section(h: &mut String, results: &StudyResults) {
     for (study, table) in results.side_studies.iter().zip(tables) {
         let _ = writeln!(
             h,
-            "<table><caption>{} beside {}</caption><tr><th>speed (mph)</th>\
+            "<table><caption>{} beside {}</caption><tr>{st}\
              <th>w<sub>max</sub> ({u})</th><th>static ({u})</th><th>impact (%)</th>\
              <th>dissertation w<sub>max</sub> ({u})</th><th>dissertation static ({u})</th>\
              <th>dissertation impact (%)</th></tr>",
             esc(&study.title),
             esc(table.title),
-            u = d.unit
+            u = d.unit,
+            st = speed_th(units)
         );
         for &(speed, w) in &study.maxima {
             let row = row_of(speed);
@@ -359,7 +399,7 @@ fn side_study_section(h: &mut String, results: &StudyResults) {
                 h,
                 "<tr><td>{}</td><td>{:.digits$}</td><td>{:.digits$}</td><td>{}</td><td>{}</td>\
                  <td>{:.digits$}</td><td>{}</td></tr>",
-                speed_text(speed),
+                units.speed_text(speed),
                 d.of(w),
                 d.of(study.static_deflection),
                 percent(w / study.static_deflection - 1.0),
@@ -381,18 +421,20 @@ fn forces_section(h: &mut String, results: &StudyResults) {
     if !results.vehicle.is_seed_truck {
         return vehicle_forces_section(h, results, coupling);
     }
-    let force = results.config.units.force();
+    let units = results.config.units;
+    let force = units.force();
     let _ = writeln!(
         h,
         "<h2>Peak truck forces on the deck (tables 20 and 21)</h2><p>Mean over road \
          realizations of each axle's peak force while it is on the deck, {coupling} \
          coupling, per spring and per tire, against the dissertation's single \
-         realization (its kips in {u}).</p><table><tr><th>speed (mph)</th>\
+         realization (its kips in {u}).</p><table><tr>{st}\
          <th>F<sub>sy1</sub> ({u})</th><th>table 20</th><th>F<sub>sy3</sub></th>\
          <th>table 20</th><th>F<sub>sy5</sub></th><th>table 20</th>\
          <th>F<sub>ty1</sub> ({u})</th><th>table 21</th><th>F<sub>ty3</sub></th>\
          <th>table 21</th><th>F<sub>ty5</sub></th><th>table 21</th></tr>",
-        u = force.unit
+        u = force.unit,
+        st = speed_th(results.config.units)
     );
     for &speed in &results.config.speeds_mph {
         let cases: Vec<_> = results.cases_of(coupling, speed).collect();
@@ -403,7 +445,7 @@ fn forces_section(h: &mut String, results: &StudyResults) {
             force.of(cases.iter().map(|c| f(c)).sum::<f64>() / cases.len() as f64)
         };
         let row = row_of(speed);
-        let _ = write!(h, "<tr><td>{}</td>", speed_text(speed));
+        let _ = write!(h, "<tr><td>{}</td>", units.speed_text(speed));
         for axle in 0..3 {
             let ours = mean(&|c| axle_of(&c.metrics.peak_axle_suspension(), axle));
             let theirs = row.map(|r| force.of(dissertation::TABLE_20_KIPS[r][axle] * KIP));
@@ -424,20 +466,22 @@ fn tire_damping_section(h: &mut String, results: &StudyResults) {
     let Some(study) = &results.tire_damping else {
         return;
     };
+    let units = results.config.units;
     let _ = writeln!(
         h,
         "<h2>Tire damping</h2><p>{}</p><table><caption>Impact of the first road realization \
-         with {} and with {}</caption><tr><th>coupling</th><th>speed (mph)</th>\
+         with {} and with {}</caption><tr><th>coupling</th>{st}\
          <th>impact, study (%)</th><th>impact, other (%)</th><th>change (points)</th></tr>",
         esc(&super::headline::tire_damping_text(results).unwrap_or_default()),
         esc(&study.study),
-        esc(&study.other)
+        esc(&study.other),
+        st = speed_th(results.config.units)
     );
     for &(c, v, own, other) in &study.rows {
         let _ = writeln!(
             h,
             "<tr><td>{c}</td><td>{}</td><td>{}</td><td>{}</td><td>{:+.2}</td></tr>",
-            speed_text(v),
+            units.speed_text(v),
             percent(own),
             percent(other),
             100.0 * (other - own)
@@ -449,13 +493,15 @@ fn tire_damping_section(h: &mut String, results: &StudyResults) {
 /// Peak forces per axle of a vehicle other than the dissertation's (no published values).
 fn vehicle_forces_section(h: &mut String, results: &StudyResults, coupling: Coupling) {
     let config = &results.config;
-    let force = config.units.force();
+    let units = config.units;
+    let force = units.force();
     let _ = write!(
         h,
         "<h2>Peak vehicle forces on the deck</h2><p>Mean over road realizations of each \
          axle's peak force while it is on the deck, {coupling} coupling ({}, the larger of \
-         its two wheels).</p><table><tr><th>speed (mph)</th>",
-        force.unit
+         its two wheels).</p><table><tr>{st}",
+        force.unit,
+        st = speed_th(config.units)
     );
     for what in ["suspension", "tire"] {
         for axle in 0..results.vehicle.axles() {
@@ -475,7 +521,7 @@ fn vehicle_forces_section(h: &mut String, results: &StudyResults, coupling: Coup
         let mean = |f: &dyn Fn(&crate::results::CaseOutcome) -> f64| {
             force.of(cases.iter().map(|c| f(c)).sum::<f64>() / cases.len() as f64)
         };
-        let _ = write!(h, "<tr><td>{}</td>", speed_text(speed));
+        let _ = write!(h, "<tr><td>{}</td>", units.speed_text(speed));
         for axle in 0..results.vehicle.axles() {
             let v = mean(&|c| axle_of(&c.metrics.peak_axle_suspension(), axle));
             let _ = write!(h, "<td>{v:.2}</td>");
@@ -491,11 +537,13 @@ fn vehicle_forces_section(h: &mut String, results: &StudyResults, coupling: Coup
 
 fn peak_load_section(h: &mut String, results: &StudyResults) {
     let summaries = results.summaries();
+    let units = results.config.units;
     let _ = writeln!(
         h,
         "<h2>Impact beside the dissertation (tables 23 and 25)</h2><table><tr>\
-         <th>speed (mph)</th><th>two-way mean (%)</th><th>one-way mean (%)</th>\
-         <th>two-way − one-way (points)</th><th>peak-load mean (%)</th><th>table 23, plate (%)</th><th>table 24/25, FEM (%)</th></tr>"
+         {st}<th>two-way mean (%)</th><th>one-way mean (%)</th>\
+         <th>two-way − one-way (points)</th><th>peak-load mean (%)</th><th>table 23, plate (%)</th><th>table 24/25, FEM (%)</th></tr>",
+        st = speed_th(units)
     );
     for &speed in &results.config.speeds_mph {
         let mean = |c: Coupling| {
@@ -514,7 +562,7 @@ fn peak_load_section(h: &mut String, results: &StudyResults) {
             h,
             "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td>\
              <td>{}</td></tr>",
-            speed_text(speed),
+            units.speed_text(speed),
             of(Coupling::TwoWay),
             of(Coupling::OneWay),
             difference,

@@ -216,7 +216,7 @@ pub(crate) mod tests {
         // studies.
         assert_eq!(page.matches("<svg ").count(), 5, "every plot inline");
         assert!(
-            page.contains("<title>two-way: mean: 40 mph, "),
+            page.contains("<title>two-way: mean: 64.37 km/h, "),
             "hover values"
         );
         assert!(!page.contains("<script"), "no script");

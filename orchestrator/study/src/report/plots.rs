@@ -6,6 +6,7 @@ use crate::codes::{LRFD_DYNAMIC_ALLOWANCE, standard_impact};
 use crate::dissertation::{self, SPEEDS_MPH};
 use crate::report::ReportError;
 use crate::results::StudyResults;
+use crate::units::UnitSystem;
 use crate::{Coupling, chart};
 
 mod plate_fe;
@@ -47,14 +48,23 @@ pub(crate) fn draw_all(results: &StudyResults) -> Result<Vec<(&'static str, Stri
     Ok(plots)
 }
 
-/// The x range of a plot over `speeds`: padded so end points are not on the frame.
-fn speed_range(speeds: impl Iterator<Item = f64>) -> (f64, f64) {
-    let (lo, hi) = padded_range(speeds, 0.04);
+/// The x range of a plot over `speeds` (mph) in `units`' speed: padded so end points are not
+/// on the frame.
+fn speed_range(units: UnitSystem, speeds: impl Iterator<Item = f64>) -> (f64, f64) {
+    let (lo, hi) = padded_range(speeds.map(|v| units.speed().of(v)), 0.04);
     (lo.min(hi - 5.0), hi.max(lo + 5.0))
+}
+
+/// A speed plot's x label and hover unit: `speed (km/h)`, `km/h`.
+fn speed_axis(units: UnitSystem) -> (String, String) {
+    let unit = units.speed().unit;
+    (format!("speed ({unit})"), unit.into())
 }
 
 fn impact_vs_speed(results: &StudyResults) -> Figure {
     let summaries = results.summaries();
+    let units = results.config.units;
+    let v = units.speed();
     let mut series = Vec::new();
     for &coupling in &results.config.couplings {
         let c = coupling_color(coupling);
@@ -67,7 +77,7 @@ fn impact_vs_speed(results: &StudyResults) -> Figure {
                 format!("{coupling}: mean"),
                 c,
                 mine.iter()
-                    .map(|s| (s.speed_mph, 100.0 * s.impact.mean))
+                    .map(|s| (v.of(s.speed_mph), 100.0 * s.impact.mean))
                     .collect(),
             )
             .with_markers(2.0, Marker::Dot),
@@ -77,7 +87,7 @@ fn impact_vs_speed(results: &StudyResults) -> Figure {
             c,
             Marker::Ring,
             mine.iter()
-                .map(|s| (s.speed_mph, 100.0 * s.impact.max))
+                .map(|s| (v.of(s.speed_mph), 100.0 * s.impact.max))
                 .collect(),
         ));
     }
@@ -96,12 +106,12 @@ fn impact_vs_speed(results: &StudyResults) -> Figure {
             Marker::Cross,
             SPEEDS_MPH
                 .iter()
-                .copied()
+                .map(|&mph| v.of(mph))
                 .zip(table.impact_percent)
                 .collect(),
         ));
     }
-    let x_range = speed_range(results.config.speeds_mph.iter().copied());
+    let x_range = speed_range(units, results.config.speeds_mph.iter().copied());
     // The y axis from 0 (or below, for a negative impact) over what is drawn.
     let inside = |x: f64| x >= x_range.0 && x <= x_range.1;
     let (lo, hi) = padded_range(
@@ -120,16 +130,17 @@ fn impact_vs_speed(results: &StudyResults) -> Figure {
             .chain([0.0]),
         0.06,
     );
+    let (x_label, x_unit) = speed_axis(units);
     Figure::single(
         "impact",
         Chart {
             title: "Impact at the deck centre versus speed".into(),
-            x_label: "speed (mph)".into(),
+            x_label,
             y_label: "impact (%)".into(),
             series,
             x_range: Some(x_range),
             y_range: Some((lo.min(0.0), hi)),
-            units: ("mph".into(), "%".into()),
+            units: (x_unit, "%".into()),
         },
     )
 }
@@ -137,11 +148,11 @@ fn impact_vs_speed(results: &StudyResults) -> Figure {
 /// The x axis of the history plots: they plot time.
 const HISTORY_X: &str = "time (s)";
 
-fn trace_label(t: &crate::results::Trace) -> String {
+fn trace_label(results: &StudyResults, t: &crate::results::Trace) -> String {
     format!(
-        "{} {} mph",
+        "{} {}",
         t.coupling,
-        crate::units::speed_text(t.speed_mph)
+        results.config.units.speeds_text(&[t.speed_mph])
     )
 }
 
@@ -169,7 +180,7 @@ fn on_deck_bands(results: &StudyResults) -> Vec<Series> {
         .filter_map(|(k, t)| {
             let (from, to) = on_deck(results, t)?;
             Some(Series::band(
-                format!("{} on the deck", trace_label(t)),
+                format!("{} on the deck", trace_label(results, t)),
                 color(k),
                 from,
                 to,
@@ -188,7 +199,7 @@ fn deflection_histories(results: &StudyResults) -> Figure {
             .zip(&t.deflection)
             .map(|(&x, &w)| (x, d.of(w)))
             .collect();
-        Series::line(trace_label(t), color(k), points)
+        Series::line(trace_label(results, t), color(k), points)
     }));
     series.push(Series::reference(
         "static, worst position",
@@ -236,7 +247,7 @@ fn tire_forces(results: &StudyResults) -> Figure {
                     .zip(tire)
                     .map(|(&x, &f)| (x, force.of(f)))
                     .collect();
-                Some(Series::line(trace_label(t), color(k), points))
+                Some(Series::line(trace_label(results, t), color(k), points))
             }));
             Chart {
                 title: format!(
@@ -280,7 +291,7 @@ fn along_the_span(results: &StudyResults) -> Figure {
                         Some((x, value(t, i)?))
                     })
                     .collect();
-                Series::line(trace_label(t), color(k), points)
+                Series::line(trace_label(results, t), color(k), points)
             })
             .collect();
         Chart {
@@ -319,6 +330,8 @@ fn along_the_span(results: &StudyResults) -> Figure {
 
 fn side_studies(results: &StudyResults) -> Figure {
     let tables = [dissertation::TABLE_14, dissertation::TABLE_15];
+    let units = results.config.units;
+    let v = units.speed();
     let mut series = Vec::new();
     for (k, study) in results.side_studies.iter().enumerate() {
         let c = color(k);
@@ -329,7 +342,7 @@ fn side_studies(results: &StudyResults) -> Figure {
                 study
                     .maxima
                     .iter()
-                    .map(|m| (m.0, 100.0 * (m.1 / study.static_deflection - 1.0)))
+                    .map(|m| (v.of(m.0), 100.0 * (m.1 / study.static_deflection - 1.0)))
                     .collect(),
             )
             .with_markers(2.0, Marker::Dot),
@@ -341,27 +354,29 @@ fn side_studies(results: &StudyResults) -> Figure {
                 Marker::Cross,
                 SPEEDS_MPH
                     .iter()
-                    .copied()
+                    .map(|&mph| v.of(mph))
                     .zip(table.impact_percent)
                     .collect(),
             ));
         }
     }
     let x_range = speed_range(
+        units,
         results
             .side_studies
             .iter()
             .flat_map(|s| s.maxima.iter().map(|m| m.0)),
     );
+    let (x_label, x_unit) = speed_axis(units);
     Figure::single(
         "side",
         Chart {
             title: "Constant moving loads: tables 14 and 15".into(),
-            x_label: "speed (mph)".into(),
+            x_label,
             y_label: "impact (%)".into(),
             series,
             x_range: Some(x_range),
-            units: ("mph".into(), "%".into()),
+            units: (x_unit, "%".into()),
             ..Chart::default()
         },
     )
@@ -461,7 +476,7 @@ mod tests {
         );
         // Hover values on the markers, no script needed.
         assert!(
-            svg.contains("<title>two-way: max over realizations: 40 mph, "),
+            svg.contains("<title>two-way: max over realizations: 64.37 km/h, "),
             "{svg}"
         );
         assert!(!svg.contains("<script"), "{svg}");
@@ -511,7 +526,8 @@ mod tests {
             .into_iter()
             .filter(|m| m.contains(PUBLISHED))
             .count();
-        // Table 23 has 11 speeds, 40–90 mph by 5: 40, 45 and 50 are within 38–52 mph.
+        // Table 23 has 11 speeds, 40–90 mph by 5: 40, 45 and 50 mph are within the padded
+        // axis of 40–50 mph in km/h.
         assert_eq!(crosses, 3, "{svg}");
         assert!(
             svg.contains("Outside the axes, not drawn: dissertation table 23")

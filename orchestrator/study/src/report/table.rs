@@ -4,7 +4,6 @@ use std::fmt::Write;
 
 use crate::codes::{LRFD_DYNAMIC_ALLOWANCE, standard_impact};
 use crate::results::StudyResults;
-use crate::units::speed_text;
 
 /// Per coupling: speed, maximum centre deflection (mean over realizations) and the static
 /// deflection in the study's unit system (mm or in), the impact (mean, max, chosen
@@ -33,8 +32,8 @@ pub fn terminal_table(results: &StudyResults) -> String {
     if let Some(crawl) = results.crawl_deflection {
         let _ = writeln!(
             out,
-            "{} mph crawl (the dissertation's static): {}, {:+.2} % from static",
-            speed_text(results.config.crawl_mph),
+            "{} crawl (the dissertation's static): {}, {:+.2} % from static",
+            units.speeds_text(&[results.config.crawl_mph]),
             w.text(crawl, digits),
             100.0 * (crawl / static_w - 1.0)
         );
@@ -51,7 +50,7 @@ pub fn terminal_table(results: &StudyResults) -> String {
         let _ = writeln!(
             out,
             "{:>7} {:>10} {:>10} {:>9} {:>9} {:>9} {:>9} {:>9}",
-            "mph",
+            units.speed().unit,
             format!("w_max {}", w.unit),
             format!("static {}", w.unit),
             "impact %",
@@ -64,7 +63,7 @@ pub fn terminal_table(results: &StudyResults) -> String {
             let _ = writeln!(
                 out,
                 "{:>7} {:>10.digits$} {:>10.digits$} {:>9.2} {:>9.2} {:>9.2} {:>9.2} {:>9.2}{}",
-                speed_text(s.speed_mph),
+                units.speed_text(s.speed_mph),
                 w.of(s.deflection.mean),
                 w.of(static_w),
                 100.0 * s.impact.mean,
@@ -94,8 +93,8 @@ fn effects_text(results: &StudyResults) -> String {
     for (coupling, effect, mean, speed) in results.effect_summary() {
         let _ = writeln!(
             out,
-            "  {coupling:<10} {effect:<18} {mean:.3} at {} mph",
-            speed_text(speed)
+            "  {coupling:<10} {effect:<18} {mean:.3} at {}",
+            results.config.units.speeds_text(&[speed])
         );
     }
     if let Some((a, case, effect)) = results.peak_acceleration() {

@@ -35,6 +35,7 @@ pub mod modes;
 pub mod params;
 mod seam;
 pub mod system;
+pub mod table;
 pub mod truck;
 
 pub use crossing::{Crossing, cross};

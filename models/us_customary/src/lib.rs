@@ -5,6 +5,8 @@
 //! data set, with the source value written beside the converted one.
 #![forbid(unsafe_code)]
 
+pub mod text;
+
 /// Standard gravity (m/s²).
 pub const G: f64 = 9.80665;
 /// One inch in metres (exact).

@@ -33,6 +33,7 @@ pub mod params;
 pub mod presets;
 mod seam;
 pub mod system;
+pub mod table;
 pub mod vehicle;
 
 pub use error::VehicleError;

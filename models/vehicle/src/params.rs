@@ -273,6 +273,69 @@ impl VehicleParams {
         out
     }
 
+    /// [`Self::fmi_values`] with their types, as a study writes them.
+    pub fn parameters(&self) -> Vec<vehicle_api::Parameter> {
+        self.fmi_values()
+            .into_iter()
+            .map(|(name, value)| vehicle_api::Parameter {
+                integer: Self::is_integer(&name),
+                name,
+                value,
+            })
+            .collect()
+    }
+
+    /// Sets the parameter of FMI name `name` (`k_susp[2]`, as [`Self::fmi_values`] names it)
+    /// to `v` (an Integer's whole number), unchecked: what a parameter file sets.
+    ///
+    /// # Errors
+    /// A name that is no parameter of the unit, or an axle index outside 1 to [`AXLES`].
+    pub fn set_fmi(&mut self, name: &str, v: f64) -> Result<(), String> {
+        let not_ours = || format!("{name}: not a parameter of the vehicle unit");
+        let (base, index) = match name.split_once('[') {
+            Some((base, rest)) => {
+                let k: usize = rest
+                    .strip_suffix(']')
+                    .and_then(|k| k.parse().ok())
+                    .filter(|k| (1..=AXLES).contains(k))
+                    .ok_or_else(|| format!("{name}: not an axle index 1 to {AXLES}"))?;
+                (base, Some(k - 1))
+            }
+            None => (name, None),
+        };
+        let target = match (base, index) {
+            ("axles", None) => {
+                self.axles = v as usize;
+                return Ok(());
+            }
+            ("group", Some(k)) => {
+                self.group[k] = v as i32;
+                return Ok(());
+            }
+            ("m_body", None) => &mut self.m_body,
+            ("m_equalizer", None) => &mut self.m_equalizer,
+            ("c_equalizer", None) => &mut self.c_equalizer,
+            ("I_pitch", None) => &mut self.i_pitch,
+            ("I_roll", None) => &mut self.i_roll,
+            ("speed", None) => &mut self.speed,
+            ("x0", None) => &mut self.x0,
+            ("y0", None) => &mut self.y0,
+            (base, Some(k)) => match base {
+                "axle_x" => &mut self.axle_x[k],
+                "track" => &mut self.track[k],
+                "m_axle" => &mut self.m_axle[k],
+                "k_susp" => &mut self.k_susp[k],
+                "c_susp" => &mut self.c_susp[k],
+                "k_tire" => &mut self.k_tire[k],
+                "c_tire" => &mut self.c_tire[k],
+                _ => return Err(not_ours()),
+            },
+            _ => return Err(not_ours()),
+        };
+        *target = v;
+        Ok(())
+    }
+
     /// Whether the FMI parameter `name` is an Integer (`axles`, `group[k]`); the others are
     /// Real.
     pub fn is_integer(name: &str) -> bool {

@@ -72,7 +72,9 @@
 use std::fmt::Debug;
 
 mod stepping;
+pub mod table;
 pub use stepping::{ramp, rk4, write_wheels};
+pub use table::{Built, Parameter, TableError, TireDamping, VehicleTable};
 
 /// Standard gravity (m/s²), the one every vehicle's weight is taken with.
 pub const G: f64 = 9.80665;

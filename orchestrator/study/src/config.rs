@@ -282,7 +282,11 @@ where
 /// The vehicle's table, or its name ([`Vehicle::named`]).
 fn vehicle_or_name<'de, D: serde::Deserializer<'de>>(d: D) -> Result<Vehicle, D::Error> {
     match toml::Value::deserialize(d)? {
-        toml::Value::String(name) => Ok(Vehicle::named(&name)),
+        toml::Value::String(name) => Vehicle::named(&name).ok_or_else(|| {
+            serde::de::Error::custom(format!(
+                "vehicle = {name:?}: no vehicle kind takes this name"
+            ))
+        }),
         toml::Value::Table(table) => tagged(table).map_err(serde::de::Error::custom),
         other => Err(serde::de::Error::custom(format!(
             "vehicle = {other:?}: expected a table or a vehicle's name"
@@ -378,8 +382,6 @@ pub mod bounds {
     pub const ROAD_SPACING: (f64, f64) = (1e-4, 1.0);
     /// Approach length (m).
     pub const APPROACH: f64 = 10_000.0;
-    /// Tire damping per wheel (N·s/m): beyond it the tire is a dashpot, not a tire.
-    pub const TIRE_DAMPING: (f64, f64) = (0.0, 1e6);
 }
 
 /// `Ok` if `value` is finite and in `[lo, hi]`, else the error naming `name`.

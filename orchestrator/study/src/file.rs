@@ -425,12 +425,10 @@ fn examples(table: &str) -> Vec<Json> {
         "bridge" => [BridgeKind::Plate, BridgeKind::Fe, BridgeKind::Beam]
             .map(|k| json(serde_json::to_value(Bridge::default().as_kind(k))))
             .to_vec(),
-        "vehicle" => vec![
-            json(serde_json::to_value(crate::Vehicle::default())),
-            json(serde_json::to_value(crate::vehicles::Vehicle::Vehicle(
-                crate::vehicles::VehicleUnit::of_preset(vehicle::Preset::HalfCar),
-            ))),
-        ],
+        "vehicle" => crate::Vehicle::examples()
+            .into_iter()
+            .map(|v| json(serde_json::to_value(v)))
+            .collect(),
         _ => Vec::new(),
     }
 }
@@ -609,7 +607,7 @@ mod tests {
         let unit = uncomment_block(&unit, "# --- kind = \"vehicle\"");
         let loaded = parse_text(&unit, &[]).unwrap();
         let model = loaded.config.vehicle.model().unwrap();
-        let half = crate::Vehicle::named("half_car").model().unwrap();
+        let half = crate::Vehicle::named("half_car").unwrap().model().unwrap();
         assert_eq!(model.loads, half.loads);
         assert_eq!(model.parameters, half.parameters);
     }

@@ -27,6 +27,17 @@ pub enum Value {
     Boolean(bool),
 }
 
+impl Value {
+    /// A vehicle unit's parameter as a plan writes it.
+    pub(crate) fn of(p: vehicle_api::Parameter) -> (String, Value) {
+        let value = match p.integer {
+            true => Value::Integer(p.value as i32),
+            false => Value::Real(p.value),
+        };
+        (p.name, value)
+    }
+}
+
 /// One unit instance of a case.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Component {
@@ -174,54 +185,78 @@ pub(crate) fn loads_to_bridge(
         .collect()
 }
 
-/// Where the wiring of a vehicle goes: the connections of its road, its loads on the deck (and
-/// the deflections back, two-way), and the columns recorded.
-pub(crate) struct Wiring<'a> {
-    /// Vehicle–road connections.
-    pub(crate) connections: &'a mut Vec<Connection>,
-    /// Vehicle–deck connections (after every road's).
-    pub(crate) tires: &'a mut Vec<Connection>,
-    /// Recorded columns.
-    pub(crate) record: &'a mut Vec<String>,
+/// A case's system as its vehicles are wired in: the components, the connections of the
+/// roads, the tires on the deck (after every road's), the recorded columns and the deck's
+/// next free load slot; [`Wiring::finish`] adds the deck and makes the plan.
+pub(crate) struct Wiring {
+    coupling: Coupling,
+    components: Vec<Component>,
+    connections: Vec<Connection>,
+    tires: Vec<Connection>,
+    record: Vec<String>,
+    base: usize,
 }
 
-impl Wiring<'_> {
-    /// Wire vehicle instance `truck` of `wheels` wheels to its road unit `road` and to the
-    /// deck's load slots after `base`, coupled by `coupling`; record its tire and suspension
-    /// forces and wheel positions.
-    pub(crate) fn vehicle(
-        self,
-        truck: &str,
-        road: &str,
-        wheels: usize,
-        base: usize,
-        coupling: Coupling,
-    ) {
+impl Wiring {
+    /// No vehicle yet, coupled by `coupling`, recording the deck's effects.
+    pub(crate) fn new(config: &StudyConfig, coupling: Coupling) -> Self {
+        Self {
+            coupling,
+            components: Vec::new(),
+            connections: Vec::new(),
+            tires: Vec::new(),
+            record: effect_columns(config),
+            base: 0,
+        }
+    }
+
+    /// Add vehicle unit `truck` of `wheels` wheels on its road unit `road`, its wheels on the
+    /// deck's next load slots; record its tire and suspension forces and wheel positions.
+    pub(crate) fn vehicle(&mut self, road: Component, truck: Component, wheels: usize) {
+        let (r, t, base) = (road.name.as_str(), truck.name.as_str(), self.base);
         for i in 1..=wheels {
             self.connections
-                .push(link(truck, &format!("x[{i}]"), road, &format!("x[{i}]")));
-            self.connections.push(link(
-                road,
-                &format!("z[{i}]"),
-                truck,
-                &format!("z_road[{i}]"),
-            ));
+                .push(link(t, &format!("x[{i}]"), r, &format!("x[{i}]")));
+            self.connections
+                .push(link(r, &format!("z[{i}]"), t, &format!("z_road[{i}]")));
         }
         self.tires
-            .extend(loads_to_bridge(wheels, truck, "F_tire", base));
-        if coupling == Coupling::TwoWay {
+            .extend(loads_to_bridge(wheels, t, "F_tire", base));
+        if self.coupling == Coupling::TwoWay {
             self.tires.extend((1..=wheels).map(|i| {
-                link(
-                    "bridge",
-                    &format!("w[{}]", base + i),
-                    truck,
-                    &format!("w_bridge[{i}]"),
-                )
+                let w = format!("w[{}]", base + i);
+                link("bridge", &w, t, &format!("w_bridge[{i}]"))
             }));
         }
         for quantity in ["F_tire", "F_susp", "x"] {
             self.record
-                .extend((1..=wheels).map(|i| format!("{truck}.{quantity}[{i}]")));
+                .extend((1..=wheels).map(|i| format!("{t}.{quantity}[{i}]")));
+        }
+        self.base += wheels;
+        self.components.extend([road, truck]);
+    }
+
+    /// The case `name` of these vehicles on the deck until `stop_time` (s).
+    pub(crate) fn finish(
+        mut self,
+        config: &StudyConfig,
+        name: String,
+        speed_mph: f64,
+        seed: u32,
+        stop_time: f64,
+    ) -> CasePlan {
+        self.connections.extend(self.tires);
+        self.components.push(bridge(config));
+        CasePlan {
+            name,
+            coupling: Some(self.coupling),
+            speed_mph,
+            seed: Some(seed),
+            components: self.components,
+            connections: self.connections,
+            stop_time,
+            step: config.step,
+            record: self.record,
         }
     }
 }
@@ -283,50 +318,25 @@ pub fn truck_case(
         lo = lo.min(at_start + travel.min(0.0));
         hi = hi.max(at_start + travel.max(0.0));
     }
-    let (x_start, x_end) = (lo - 1.0, hi + 1.0);
-    let mut components = Vec::new();
-    let mut connections = Vec::new();
-    let mut record = effect_columns(config);
-    let mut tires = Vec::new();
-    let mut base = 0;
+    let roads = (lo - 1.0, hi + 1.0);
+    let mut wiring = Wiring::new(config, coupling);
     for (k, (placed, vehicle)) in group.members.iter().enumerate() {
-        let (road, truck_name) = (Group::instance("road", k), Group::instance("truck", k));
-        components.push(road_unit(
+        let road = road_unit(
             config,
-            road.clone(),
-            (x_start, x_end),
+            Group::instance("road", k),
+            roads,
             group.seed(k, seed),
-        ));
-        let t = truck_name.as_str();
-        components.push(truck(
-            truck_name.clone(),
+        );
+        let truck = truck(
+            Group::instance("truck", k),
             vehicle,
             group.rate(k) * speed,
             x0 + group.front(k),
             placed.lateral_offset,
-        ));
-        let wheels = vehicle.wheels();
-        let wiring = Wiring {
-            connections: &mut connections,
-            tires: &mut tires,
-            record: &mut record,
-        };
-        wiring.vehicle(t, &road, wheels, base, coupling);
-        base += wheels;
+        );
+        wiring.vehicle(road, truck, vehicle.wheels());
     }
-    connections.extend(tires);
-    components.push(bridge(config));
-    Ok(CasePlan {
-        name,
-        coupling: Some(coupling),
-        speed_mph,
-        seed: Some(seed),
-        components,
-        connections,
-        stop_time: stop,
-        step: config.step,
-        record,
-    })
+    Ok(wiring.finish(config, name, speed_mph, seed, stop))
 }
 
 /// Constant loads moving across the deck at `speed_mph`, each of `sources` one
@@ -422,9 +432,11 @@ pub fn peak_load_case(
 
 /// What a study will cost before it runs: its co-simulations and their communication steps,
 /// and an estimate of the wall time from the costs measured on the 2-core machine
-/// (2026-12-15, 600 slow cases on 2 loaded cores): about 15 µs per step of a case, the units'
-/// work included, and on the FE deck about 0.1 s per case to build a 20 × 8 T-beam, growing
-/// as (nx·ny)^1.5 with the mesh.
+/// (2026-12-15, 600 slow cases on 2 loaded cores): about 15 µs per step of a case with one
+/// vehicle, the units' work included, each further vehicle adding 0.8 of that
+/// (docs/load_effects.md: 1.82 and 3.51 for 2 and 4 trucks on the plate, 1.60 and 3.32 on
+/// the beam, noisy to ±20 %); on the FE deck about 0.1 s per case to build a 20 × 8 T-beam,
+/// growing as (nx·ny)^1.5 with the mesh.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Cost {
     /// Co-simulations.
@@ -435,54 +447,52 @@ pub struct Cost {
     pub wall_seconds: f64,
 }
 
-/// Seconds of one communication step of a case (see [`Cost`]).
+/// Seconds of one communication step of a case with one vehicle (see [`Cost`]).
 const SECONDS_PER_STEP: f64 = 15e-6;
-/// The cost of `config` on `jobs` threads.
-pub fn cost(config: &StudyConfig, jobs: usize) -> Result<Cost, StudyError> {
-    let side_studies = config.side_studies;
-    let loads = config.group()?.loads();
-    let steps_at = |mph: f64| stop_time(config, &loads, StudyConfig::speed(mph)) / config.step;
-    let truck = [Coupling::TwoWay, Coupling::OneWay]
+/// A further vehicle's share of [`SECONDS_PER_STEP`].
+const PER_FURTHER_VEHICLE: f64 = 0.8;
+
+/// The truck couplings to run: those asked for, and one-way when peak-load needs it.
+pub(crate) fn truck_couplings(config: &StudyConfig) -> Vec<Coupling> {
+    [Coupling::TwoWay, Coupling::OneWay]
         .into_iter()
         .filter(|c| {
             config.couplings.contains(c)
                 || (*c == Coupling::OneWay && config.couplings.contains(&Coupling::PeakLoad))
         })
-        .count()
-        + usize::from(config.couplings.contains(&Coupling::PeakLoad));
+        .collect()
+}
+
+/// The cost of `config` on `jobs` threads.
+pub fn cost(config: &StudyConfig, jobs: usize) -> Result<Cost, StudyError> {
+    let side_studies = config.side_studies;
+    let group = config.group()?;
+    let loads = group.loads();
+    let steps_at = |mph: f64| stop_time(config, &loads, StudyConfig::speed(mph)) / config.step;
+    // With the side studies, each truck coupling also crawls with the vehicle itself and runs
+    // the tire-damping side study at up to three (resonant) speeds, counted at the slowest
+    // speed (the longest runs).
+    let couplings = if side_studies {
+        truck_couplings(config).len()
+    } else {
+        0
+    };
+    let truck =
+        truck_couplings(config).len() + usize::from(config.couplings.contains(&Coupling::PeakLoad));
     let per_speed = truck * config.road.realizations as usize + if side_studies { 3 } else { 0 };
-    // The tire-damping side study: each truck coupling at up to three (resonant) speeds,
-    // counted at the slowest speed (the longest runs).
-    let damped = if side_studies {
-        let couplings = truck - usize::from(config.couplings.contains(&Coupling::PeakLoad));
-        couplings
-            * config
-                .speeds_mph
-                .len()
-                .min(crate::resonance::TIRE_DAMPING_SPEEDS)
-    } else {
-        0
-    };
-    let slowest = config
-        .speeds_mph
-        .iter()
-        .copied()
-        .fold(f64::INFINITY, f64::min);
-    // The crawl with the vehicle itself, per truck coupling, with the side studies.
-    let crawls = if side_studies {
-        truck - usize::from(config.couplings.contains(&Coupling::PeakLoad))
-    } else {
-        0
-    };
-    let cases = 1 + per_speed * config.speeds_mph.len() + damped + crawls;
-    let steps = (1 + crawls) as f64 * steps_at(config.crawl_mph)
+    let speeds = &config.speeds_mph;
+    let damped = couplings * speeds.len().min(crate::resonance::TIRE_DAMPING_SPEEDS);
+    let slowest = speeds.iter().copied().fold(f64::INFINITY, f64::min);
+    let cases = 1 + per_speed * speeds.len() + damped + couplings;
+    let steps = (1 + couplings) as f64 * steps_at(config.crawl_mph)
         + damped as f64 * steps_at(slowest)
-        + config
-            .speeds_mph
+        + speeds
             .iter()
             .map(|&v| per_speed as f64 * steps_at(v))
             .sum::<f64>();
-    let seconds = steps * SECONDS_PER_STEP + cases as f64 * config.bridge.build_seconds();
+    let vehicles = group.members.len().max(1) as f64;
+    let per_step = SECONDS_PER_STEP * (1.0 + PER_FURTHER_VEHICLE * (vehicles - 1.0));
+    let seconds = steps * per_step + cases as f64 * config.bridge.build_seconds();
     Ok(Cost {
         cases,
         steps,
@@ -606,6 +616,21 @@ mod tests {
         let fine = cost(&fine, 1).unwrap();
         assert!((fine.steps / c.steps - 10.0).abs() < 0.1, "{fine:?}");
         assert!((cost(&config, 2).unwrap().wall_seconds - 0.5 * c.wall_seconds).abs() < 1e-12);
+        // A second vehicle costs 0.8 of the first one's step (docs/load_effects.md).
+        let lane = |lateral_offset| crate::traffic::Placed {
+            vehicle: crate::Vehicle::default(),
+            lateral_offset,
+            x0: 0.0,
+            direction: crate::traffic::Direction::Forward,
+            speed_factor: 1.0,
+        };
+        let two = StudyConfig {
+            vehicles: vec![lane(1.8), lane(-1.8)],
+            ..config.clone()
+        };
+        let two = cost(&two, 1).unwrap();
+        let per_step = |c: Cost| c.wall_seconds / c.steps;
+        assert!((per_step(two) / per_step(c) - 1.8).abs() < 1e-9, "{two:?}");
     }
 
     #[test]

@@ -37,7 +37,7 @@
 //!   89 kN; a permit load's axle is rarely beyond 250 kN); the gross weight lies between 2 kN
 //!   and 10 MN (the heaviest road permit loads, self-propelled transporters, are about 1000 t).
 
-use serde::{Deserialize, Serialize};
+use serde::Serialize;
 use us_customary::{FOOT, G, INCH, KIP, LBF};
 
 use crate::config::StudyError;
@@ -324,42 +324,58 @@ fn deck_keys(bridge: &Bridge) -> Vec<(&'static str, &'static str, Guesses)> {
     keys
 }
 
-/// `bridge` with its key `key` times `factor` (through its serialized table: one mechanism for
-/// every key of every kind).
-fn scaled_bridge(bridge: &Bridge, key: &str, factor: f64) -> Option<Bridge> {
-    let mut value = toml::Value::try_from(bridge).ok()?;
-    let v = value.get_mut(key)?;
-    *v = toml::Value::Float(v.as_float()? * factor);
-    Bridge::deserialize(value).ok()
-}
-
-/// `vehicle` (a `vehicle` unit) with its key `key` (every axle's value of a list) times
-/// `factor`.
-fn scaled_vehicle(vehicle: &Vehicle, key: &str, factor: f64) -> Option<Vehicle> {
-    let Vehicle::Vehicle(unit) = vehicle else {
-        return None;
-    };
-    let p = unit.params().ok()?;
-    let n = p.axles;
-    let list = |v: &[f64]| Some(v[..n].iter().map(|x| x * factor).collect::<Vec<_>>());
-    let mut unit = unit.clone();
-    match key {
-        "m_body" => unit.m_body = Some(p.m_body * factor),
-        "m_axle" => unit.m_axle = list(&p.m_axle),
-        "k_susp" => unit.k_susp = list(&p.k_susp),
-        "k_tire" => unit.k_tire = list(&p.k_tire),
-        _ => return None,
+/// The units meant for a vehicle's key of SI unit `si` (a kind's
+/// [`vehicle_api::VehicleTable::SLIP_KEYS`]).
+fn vehicle_guesses(si: &str) -> Guesses {
+    match si {
+        "kg" => MASS,
+        "N/m" => STIFFNESS,
+        _ => &[],
     }
-    Some(Vehicle::Vehicle(unit))
 }
 
-/// The vehicle unit's keys a slip is looked for in.
-const VEHICLE_KEYS: [(&str, &str, Guesses); 4] = [
-    ("m_body", "kg", MASS),
-    ("m_axle", "kg", MASS),
-    ("k_susp", "N/m", STIFFNESS),
-    ("k_tire", "N/m", STIFFNESS),
-];
+/// `table` (a bridge or a vehicle) with its key `key` (every value of a list) times `factor`,
+/// through its serialized table: one mechanism for every key of every kind.
+fn scaled<T: Serialize + serde::de::DeserializeOwned>(
+    table: &T,
+    key: &str,
+    factor: f64,
+) -> Option<T> {
+    let mut value = toml::Value::try_from(table).ok()?;
+    let scale = |v: &mut toml::Value| {
+        *v = toml::Value::Float(v.as_float()? * factor);
+        Some(())
+    };
+    match value.get_mut(key)? {
+        toml::Value::Array(list) => list.iter_mut().try_for_each(scale)?,
+        v => scale(v)?,
+    }
+    T::deserialize(value).ok()
+}
+
+/// The unit slips of `keys` in `table` that would each explain every problem (`passes` of the
+/// table so fixed): (`prefix.key`, the value as given with its SI unit, the unit meant).
+fn slips<T: Serialize + serde::de::DeserializeOwned>(
+    prefix: &str,
+    table: &T,
+    keys: &[(&str, &str, Guesses)],
+    passes: impl Fn(&T) -> bool,
+) -> Vec<(String, String, &'static str)> {
+    let text = toml::Value::try_from(table).ok();
+    let mut out = Vec::new();
+    for &(key, si, guesses) in keys {
+        for &(unit, factor) in guesses {
+            if scaled(table, key, factor).is_some_and(|fixed| passes(&fixed)) {
+                let given = text
+                    .as_ref()
+                    .and_then(|t| t.get(key))
+                    .map_or_else(String::new, value_text);
+                out.push((format!("{prefix}.{key}"), format!("{given} {si}"), unit));
+            }
+        }
+    }
+    out
+}
 
 /// The study file's text of a key's value.
 fn value_text(v: &toml::Value) -> String {
@@ -404,24 +420,11 @@ pub fn findings(config: &StudyConfig) -> Result<Vec<Finding>, StudyError> {
     let deck = DeckQuantities::of(&config.bridge, &loads)?;
     let problems = deck.problems();
     if !problems.is_empty() {
-        let mut slips = Vec::new();
-        let table = toml::Value::try_from(&config.bridge).ok();
-        for (key, si, guesses) in deck_keys(&config.bridge) {
-            for &(unit, factor) in guesses {
-                let Some(fixed) = scaled_bridge(&config.bridge, key, factor) else {
-                    continue;
-                };
-                let passes = fixed.validate().is_ok()
-                    && DeckQuantities::of(&fixed, &loads).is_ok_and(|q| q.problems().is_empty());
-                if passes {
-                    let given = table
-                        .as_ref()
-                        .and_then(|t| t.get(key))
-                        .map_or_else(String::new, value_text);
-                    slips.push((format!("bridge.{key}"), format!("{given} {si}"), unit));
-                }
-            }
-        }
+        let keys = deck_keys(&config.bridge);
+        let slips = slips("bridge", &config.bridge, &keys, |fixed: &Bridge| {
+            fixed.validate().is_ok()
+                && DeckQuantities::of(fixed, &loads).is_ok_and(|q| q.problems().is_empty())
+        });
         out.push(finding("the deck", &problems, &slips));
     }
     let several = !config.vehicles.is_empty();
@@ -434,30 +437,20 @@ pub fn findings(config: &StudyConfig) -> Result<Vec<Finding>, StudyError> {
             true => format!("vehicles[{}]", k + 1),
             false => "vehicle".to_owned(),
         };
-        let mut slips = Vec::new();
-        if let Vehicle::Vehicle(unit) = &placed.vehicle
-            && let Ok(p) = unit.params()
-        {
-            for (key, si, guesses) in VEHICLE_KEYS {
-                let given = match key {
-                    "m_body" => sig_plain(p.m_body),
-                    "m_axle" => list_text(&p.m_axle[..p.axles]),
-                    "k_susp" => list_text(&p.k_susp[..p.axles]),
-                    _ => list_text(&p.k_tire[..p.axles]),
-                };
-                for &(unit_name, factor) in guesses {
-                    let fixed =
-                        scaled_vehicle(&placed.vehicle, key, factor).and_then(|v| v.model().ok());
-                    if fixed.is_some_and(|f| VehicleQuantities::of(&f).problems().is_empty()) {
-                        slips.push((
-                            format!("{prefix}.{key}"),
-                            format!("{given} {si}"),
-                            unit_name,
-                        ));
-                    }
-                }
+        let slips = match placed.vehicle.resolved() {
+            Ok((resolved, keys)) => {
+                let keys: Vec<_> = keys
+                    .iter()
+                    .map(|&(key, si)| (key, si, vehicle_guesses(si)))
+                    .collect();
+                slips(&prefix, &resolved, &keys, |fixed: &Vehicle| {
+                    fixed
+                        .model()
+                        .is_ok_and(|f| VehicleQuantities::of(&f).problems().is_empty())
+                })
             }
-        }
+            Err(_) => Vec::new(),
+        };
         out.push(finding(
             &format!("{prefix} ({})", facts.text),
             &problems,
@@ -465,16 +458,6 @@ pub fn findings(config: &StudyConfig) -> Result<Vec<Finding>, StudyError> {
         ));
     }
     Ok(out)
-}
-
-fn list_text(v: &[f64]) -> String {
-    format!(
-        "[{}]",
-        v.iter()
-            .map(|&x| sig_plain(x))
-            .collect::<Vec<_>>()
-            .join(", ")
-    )
 }
 
 /// The finding of `what` with its `problems` and the slips that would each explain all of
@@ -600,7 +583,7 @@ mod tests {
         all.extend(
             vehicle::Preset::ALL
                 .iter()
-                .map(|p| Vehicle::named(p.name())),
+                .map(|p| Vehicle::named(p.name()).unwrap()),
         );
         all
     }

@@ -31,7 +31,7 @@ use orchestrator::ssp::{self, ParameterStyle, SspError, System};
 use rayon::prelude::*;
 
 use crate::analysis::CaseMetrics;
-use crate::plan::{CasePlan, Value, moving_load_case, peak_load_case, truck_case};
+use crate::plan::{CasePlan, Value, moving_load_case, peak_load_case, truck_case, truck_couplings};
 use crate::record::{
     CaseEntry, CaseRecord, Dependency, ManifestPart, RECORD_FORMAT, RESOURCES, SSP_DIR,
 };
@@ -532,17 +532,6 @@ fn share_units(config: &StudyConfig, settings: &Settings) -> Result<()> {
         copied?;
     }
     Ok(())
-}
-
-/// The truck couplings to run: those asked for, and one-way when peak-load needs it.
-fn truck_couplings(config: &StudyConfig) -> Vec<Coupling> {
-    [Coupling::TwoWay, Coupling::OneWay]
-        .into_iter()
-        .filter(|c| {
-            config.couplings.contains(c)
-                || (*c == Coupling::OneWay && config.couplings.contains(&Coupling::PeakLoad))
-        })
-        .collect()
 }
 
 /// The configuration of the tire-damping side study (every vehicle's tires damped, or

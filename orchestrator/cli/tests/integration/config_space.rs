@@ -37,7 +37,7 @@ fn vehicles() -> Vec<Vehicle> {
     all.extend(
         bridge_study::vehicle::Preset::ALL
             .iter()
-            .map(|p| Vehicle::named(p.name())),
+            .map(|p| Vehicle::named(p.name()).unwrap()),
     );
     all.push(Vehicle::Vehicle(VehicleUnit {
         axles: Some(4),
@@ -302,7 +302,7 @@ fn two_vehicles_run_on_every_deck_and_both_fmi_versions() {
                 config,
                 &[
                     (Vehicle::default(), 1.8, 0.0),
-                    (Vehicle::named("half_car"), -1.8, -10.0),
+                    (Vehicle::named("half_car").unwrap(), -1.8, -10.0),
                 ],
             );
             config.validate().unwrap();

@@ -16,7 +16,7 @@ use traffic::{Direction, Vehicle};
 use super::config::TrafficConfig;
 use super::mapping::vehicle_params;
 use crate::config::{Coupling, StudyConfig, StudyError};
-use crate::plan::{CasePlan, Component, Value, Wiring, bridge, effect_columns, road_unit};
+use crate::plan::{CasePlan, Component, Value, Wiring, road_unit};
 use crate::traffic::{DECK_SLOTS, Group, LANE_SEED_STRIDE};
 
 /// The vehicles of `event` as they run dynamically: opposing vehicles turned to travel
@@ -93,13 +93,8 @@ pub fn event_case(
     let steps = ((event.end - t0 + 1.0 / slowest) / config.step).ceil();
     let stop = steps * config.step;
     let roads = (-margin, length + margin);
-    let mut components = Vec::new();
-    let mut connections = Vec::new();
-    let mut tires = Vec::new();
-    let mut record = effect_columns(config);
-    let mut base = 0;
+    let mut wiring = Wiring::new(config, coupling);
     for (k, v) in view.iter().enumerate() {
-        let (road, truck) = (Group::instance("road", k), Group::instance("truck", k));
         let lane = traffic.lanes.get(v.lane - 1).ok_or_else(|| {
             StudyError::invalid(
                 "traffic.lanes",
@@ -111,49 +106,20 @@ pub fn event_case(
             .road
             .first_seed
             .saturating_add((v.lane as u32 - 1).saturating_mul(LANE_SEED_STRIDE));
-        components.push(road_unit(config, road.clone(), roads, seed));
+        let road = road_unit(config, Group::instance("road", k), roads, seed);
         let travelled = v.speed * (v.time - t0);
         let (x0, speed) = match v.direction {
             Direction::Forward => (-travelled, v.speed),
             Direction::Backward => (length + travelled, -v.speed),
         };
         let p = vehicle_params(v, traffic.track, x0, lane.lateral_offset, speed)?;
-        let parameters = p
-            .fmi_values()
-            .into_iter()
-            .map(|(n, x)| {
-                let value = match vehicle::VehicleParams::is_integer(&n) {
-                    true => Value::Integer(x as i32),
-                    false => Value::Real(x),
-                };
-                (n, value)
-            })
-            .collect();
-        components.push(Component {
-            name: truck.clone(),
+        let truck = Component {
+            name: Group::instance("truck", k),
             fmu: "vehicle",
-            parameters,
-        });
-        let wheels = 2 * v.loads.len();
-        let wiring = Wiring {
-            connections: &mut connections,
-            tires: &mut tires,
-            record: &mut record,
+            parameters: p.parameters().into_iter().map(Value::of).collect(),
         };
-        wiring.vehicle(&truck, &road, wheels, base, coupling);
-        base += wheels;
+        wiring.vehicle(road, truck, 2 * v.loads.len());
     }
-    connections.extend(tires);
-    components.push(bridge(config));
-    Ok(CasePlan {
-        name,
-        coupling: Some(coupling),
-        speed_mph: view[0].speed / us_customary::MPH,
-        seed: Some(config.road.first_seed),
-        components,
-        connections,
-        stop_time: stop,
-        step: config.step,
-        record,
-    })
+    let speed_mph = view[0].speed / us_customary::MPH;
+    Ok(wiring.finish(config, name, speed_mph, config.road.first_seed, stop))
 }

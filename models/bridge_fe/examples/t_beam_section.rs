@@ -64,14 +64,7 @@ fn main() {
             &tb,
         );
     }
-    let smeared = PlateParams {
-        dx: eq.dx,
-        dy: eq.dy,
-        h_torsion: eq.h,
-        d1: Some(0.0),
-        rho: eq.mass_per_area / base.h,
-        ..base.clone()
-    };
+    let smeared = s.smeared_plate(&base);
     for (nx, ny) in [(20, 8), (40, 16)] {
         let p = FeDeck::new(FeParams::plate(smeared.clone(), nx, ny, 8)).unwrap();
         report(&format!("equivalent plate, real mass {nx}×{ny}"), &p);

@@ -12,6 +12,8 @@
 //! published `2H`. `I` is the T-section of the full flange width `bx` (or `by`) about its own
 //! centroid, beam theory (`E`, not `E/(1 − ν²)`), as Cusens & Pama do.
 
+use bridge_plate_model::PlateParams;
+
 use crate::error::FeError;
 use us_customary::{INCH, PSI};
 
@@ -164,12 +166,26 @@ impl TBeamSection {
             mass_per_area: rho * (t + tw * hw / bx + ty * hy / by),
         }
     }
+
+    /// `deck` as the orthotropic plate of this section: its Cusens–Pama rigidities, its real
+    /// mass per area (slab, girder and diaphragm webs smeared) as the density over the slab,
+    /// D1 = 0.
+    pub fn smeared_plate(&self, deck: &PlateParams) -> PlateParams {
+        let eq = self.equivalent_plate(deck.a, deck.b, deck.h, deck.rho);
+        PlateParams {
+            dx: eq.dx,
+            dy: eq.dy,
+            h_torsion: eq.h,
+            d1: Some(0.0),
+            rho: eq.mass_per_area / deck.h,
+            ..deck.clone()
+        }
+    }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use bridge_plate_model::PlateParams;
 
     /// The default section on the chapter VII deck reproduces the published rigidities per
     /// unit width (in³, times E): 7983.53, 883.36 and 2H = 117.72, to 0.05 %. With

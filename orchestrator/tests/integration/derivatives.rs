@@ -13,6 +13,7 @@ use orchestrator::ssp::System;
 use crate::master::algorithm;
 use crate::mock;
 use crate::packaged::oscillator_of;
+use crate::support::observed_orders;
 
 fn options(name: &str, step: f64, derivatives: bool) -> Options {
     Options {
@@ -33,10 +34,6 @@ fn run(system: &System, options: &Options) -> (f64, Summary, usize) {
     (p, summary, calls.load(Ordering::Relaxed))
 }
 
-fn order(errors: &[f64]) -> Vec<f64> {
-    errors.windows(2).map(|e| (e[0] / e[1]).log2()).collect()
-}
-
 #[test]
 fn interpolated_inputs_make_explicit_and_iterative_coupling_second_order() {
     let system = oscillator_of(&mock::add_interpolating);
@@ -47,7 +44,7 @@ fn interpolated_inputs_make_explicit_and_iterative_coupling_second_order() {
             .map(|&h| (run(&system, &options(name, h, true)).0 - exact).abs())
             .collect();
         let held = (run(&system, &options(name, 0.01, false)).0 - exact).abs();
-        let orders = order(&errors);
+        let orders = observed_orders(&errors);
         println!("{name}: errors {errors:?} (held at 0.01: {held:e}), orders {orders:?}");
         assert!(
             orders.iter().all(|o| (1.8..2.3).contains(o)),

@@ -8,7 +8,7 @@ use orchestrator::fmu::{self, CheckOptions, FmiVersion, Fmu, FmuError};
 use orchestrator::master::{self, MemoryRecorder, Options};
 use orchestrator::ssp::System;
 
-use crate::support::{description_of, description_only, packaged_fmu, target_dir};
+use crate::support::{description_of, description_only, packaged_fmu, target_dir, two_way};
 
 /// Every unit with an FMI 3.0 build.
 const UNITS: [&str; 5] = [
@@ -50,30 +50,13 @@ fn bridge_system(road3: bool, truck3: bool, bridge3: bool) -> System {
             packaged_fmu(id)
         }
     };
-    let mut system = System::new("two-way");
-    system.add_component("road", &pick("road", road3)).unwrap();
-    system
-        .add_component("truck", &pick("truck_hs20", truck3))
-        .unwrap();
-    system
-        .add_component("bridge", &pick("bridge_plate", bridge3))
-        .unwrap();
+    let mut system = two_way(
+        &pick("road", road3),
+        &pick("truck_hs20", truck3),
+        &pick("bridge_plate", bridge3),
+    );
     // The truck starts with its rear axles behind x = 0.
     system.set("road.x_start", "-30", "test").unwrap();
-    let wheels = [
-        ("truck.x", "road.x"),
-        ("road.z", "truck.z_road"),
-        ("truck.x", "bridge.x"),
-        ("truck.y", "bridge.y"),
-        ("truck.F_tire", "bridge.F"),
-        ("bridge.w", "truck.w_bridge"),
-    ];
-    for i in 1..=6 {
-        for (from, to) in wheels {
-            let (from, to) = (format!("{from}[{i}]"), format!("{to}[{i}]"));
-            system.connect(&from, &to).unwrap();
-        }
-    }
     system
 }
 

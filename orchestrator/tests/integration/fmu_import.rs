@@ -1,5 +1,7 @@
 //! FMU import: bad archives are refused with a message naming the fault; a good FMU runs.
 
+use std::path::{Path, PathBuf};
+
 use orchestrator::fmu::{CheckOptions, Fmu, FmuError, LogOptions, State, Status};
 use orchestrator::slave::Slave;
 
@@ -236,12 +238,18 @@ fn do_step_error_names_file_function_status_and_message() {
     instance.reset().unwrap();
 }
 
+/// A copy of the packaged `faulty.fmu` in `dir`, a file of the test's own.
+fn faulty_copy(dir: &Path) -> PathBuf {
+    let copy = dir.join("faulty.fmu");
+    std::fs::copy(packaged_fmu("faulty"), &copy).unwrap();
+    copy
+}
+
 #[test]
 fn extraction_folder_is_removed_on_drop() {
     // A copy of its own: other tests share the packaged file's open FMU while they run.
     let dir = tempfile::tempdir().unwrap();
-    let copy = dir.path().join("faulty.fmu");
-    std::fs::copy(packaged_fmu("faulty"), &copy).unwrap();
+    let copy = faulty_copy(dir.path());
     let fmu = open(&copy).unwrap();
     let folder = fmu.archive().folder().to_owned();
     assert!(folder.join("binaries/linux64/faulty.so").is_file());
@@ -255,8 +263,7 @@ fn extraction_folder_is_removed_on_drop() {
 #[test]
 fn an_fmu_open_in_the_process_is_shared_until_the_file_changes() {
     let dir = tempfile::tempdir().unwrap();
-    let copy = dir.path().join("faulty.fmu");
-    std::fs::copy(packaged_fmu("faulty"), &copy).unwrap();
+    let copy = faulty_copy(dir.path());
     let first = open(&copy).unwrap();
     let second = open(&copy).unwrap();
     assert_eq!(first.archive().folder(), second.archive().folder());

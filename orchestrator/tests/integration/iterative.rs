@@ -12,6 +12,7 @@ use orchestrator::ssp::System;
 
 use crate::master::{algorithm, feedthrough_loop, oscillator, run};
 use crate::mock;
+use crate::support::assert_first_order;
 
 fn iterative(step: f64, iterative: IterativeOptions) -> Options {
     Options {
@@ -83,13 +84,7 @@ fn the_iterative_coupling_converges_at_first_order() {
         .iter()
         .map(|&h| (run_counted(&system, &iterative(h, IterativeOptions::DEFAULT)).0 - exact).abs())
         .collect();
-    for pair in errors.windows(2) {
-        let order = (pair[0] / pair[1]).log2();
-        assert!(
-            (0.9..1.1).contains(&order),
-            "errors {errors:?}, order {order}"
-        );
-    }
+    assert_first_order(&errors, "iterative");
 }
 
 #[test]
@@ -237,29 +232,12 @@ fn a_discarded_step_is_covered_in_halves_down_to_the_floor() {
 /// The standard two-way crossing of the packaged units (road, truck_hs20, bridge_plate),
 /// as the fmpy benchmark composes it.
 fn two_way_crossing() -> System {
-    use crate::support::packaged_fmu;
-    let mut system = System::new("two-way");
-    for (name, fmu) in [
-        ("road", "road"),
-        ("truck", "truck_hs20"),
-        ("bridge", "bridge_plate"),
-    ] {
-        system.add_component(name, &packaged_fmu(fmu)).unwrap();
-    }
-    for i in 1..=6 {
-        for (from, to) in [
-            ("truck.x", "road.x"),
-            ("truck.x", "bridge.x"),
-            ("truck.y", "bridge.y"),
-            ("road.z", "truck.z_road"),
-            ("truck.F_tire", "bridge.F"),
-            ("bridge.w", "truck.w_bridge"),
-        ] {
-            system
-                .connect(&format!("{from}[{i}]"), &format!("{to}[{i}]"))
-                .unwrap();
-        }
-    }
+    use crate::support::{packaged_fmu, two_way};
+    let mut system = two_way(
+        &packaged_fmu("road"),
+        &packaged_fmu("truck_hs20"),
+        &packaged_fmu("bridge_plate"),
+    );
     for (name, value) in [
         ("truck.speed", "20"),
         ("truck.x0", "0"),

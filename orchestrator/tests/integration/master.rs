@@ -14,6 +14,7 @@ use orchestrator::ssp::System;
 
 use crate::mock;
 use crate::packaged::{faulty_oscillator, oscillator_of};
+use crate::support::assert_first_order;
 
 pub(crate) fn algorithm(name: &str) -> &'static AlgorithmEntry {
     master::algorithm(name).unwrap_or_else(|| panic!("{name} is registered"))
@@ -71,13 +72,7 @@ fn jacobi_and_gauss_seidel_converge_at_first_order_to_the_same_answer() {
             .iter()
             .map(|&h| (final_p(&system, algorithm(name), h) - exact).abs())
             .collect();
-        for pair in errors.windows(2) {
-            let order = (pair[0] / pair[1]).log2();
-            assert!(
-                (0.9..1.1).contains(&order),
-                "{name}: errors {errors:?}, observed order {order}"
-            );
-        }
+        assert_first_order(&errors, name);
     }
     for &h in &steps {
         let gap = (final_p(&system, algorithm("jacobi"), h)

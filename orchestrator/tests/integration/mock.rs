@@ -137,6 +137,11 @@ impl Mock {
         }
     }
 
+    /// The mock has Reals only: any other type's call is refused naming its references.
+    fn no_type(&self, function: &'static str, type_name: &str, vrs: &[u32]) -> FmuError {
+        self.refuse(function, Status::Error, format!("no {type_name} {vrs:?}"))
+    }
+
     fn index(&self, function: &'static str, vr: u32) -> Result<usize, FmuError> {
         let i = vr as usize;
         if i < VARIABLES.len() {
@@ -180,32 +185,16 @@ impl Slave for Mock {
         Ok(())
     }
     fn set_integer(&mut self, vrs: &[u32], _: &[i32]) -> Result<(), FmuError> {
-        Err(self.refuse(
-            "fmi2SetInteger",
-            Status::Error,
-            format!("no Integer {vrs:?}"),
-        ))
+        Err(self.no_type("fmi2SetInteger", "Integer", vrs))
     }
     fn get_integer(&mut self, vrs: &[u32], _: &mut [i32]) -> Result<(), FmuError> {
-        Err(self.refuse(
-            "fmi2GetInteger",
-            Status::Error,
-            format!("no Integer {vrs:?}"),
-        ))
+        Err(self.no_type("fmi2GetInteger", "Integer", vrs))
     }
     fn set_boolean(&mut self, vrs: &[u32], _: &[bool]) -> Result<(), FmuError> {
-        Err(self.refuse(
-            "fmi2SetBoolean",
-            Status::Error,
-            format!("no Boolean {vrs:?}"),
-        ))
+        Err(self.no_type("fmi2SetBoolean", "Boolean", vrs))
     }
     fn get_boolean(&mut self, vrs: &[u32], _: &mut [bool]) -> Result<(), FmuError> {
-        Err(self.refuse(
-            "fmi2GetBoolean",
-            Status::Error,
-            format!("no Boolean {vrs:?}"),
-        ))
+        Err(self.no_type("fmi2GetBoolean", "Boolean", vrs))
     }
     fn do_step(&mut self, time: f64, step: f64) -> Result<(), FmuError> {
         let [a, b, _, _, _, fail_at, max_step, ..] = self.state.values;

@@ -3,6 +3,8 @@
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
+use orchestrator::ssp::System;
+
 pub(crate) use crate::packaged::{packaged_fmu, target_dir};
 
 /// A zip archive with these (name, bytes) entries, written to `dir/name`.
@@ -219,4 +221,44 @@ fn the_well_formedness_check_refuses_what_strict_parsers_refuse() {
         r#"<?xml version="1.0"?><!-- fine --><p:a xmlns:p="urn:x" p:y="1"><b/></p:a>"#,
         "test",
     );
+}
+
+/// Observed convergence orders `log2(e_k / e_k+1)` of the errors at halved steps.
+pub(crate) fn observed_orders(errors: &[f64]) -> Vec<f64> {
+    errors.windows(2).map(|e| (e[0] / e[1]).log2()).collect()
+}
+
+/// Every observed order of `errors` (at halved steps) within 0.9..1.1: first order.
+pub(crate) fn assert_first_order(errors: &[f64], what: &str) {
+    for order in observed_orders(errors) {
+        assert!(
+            (0.9..1.1).contains(&order),
+            "{what}: errors {errors:?}, observed order {order}"
+        );
+    }
+}
+
+/// The standard two-way crossing as the fmpy benchmark composes it: components `road`, `truck`
+/// and `bridge` from these FMUs, wheel `i` of the truck on the road's wheel `i` and the deck's
+/// load `i`, for the six wheels.
+pub(crate) fn two_way(road: &Path, truck: &Path, bridge: &Path) -> System {
+    let mut system = System::new("two-way");
+    for (name, fmu) in [("road", road), ("truck", truck), ("bridge", bridge)] {
+        system.add_component(name, fmu).unwrap();
+    }
+    for i in 1..=6 {
+        for (from, to) in [
+            ("truck.x", "road.x"),
+            ("truck.x", "bridge.x"),
+            ("truck.y", "bridge.y"),
+            ("road.z", "truck.z_road"),
+            ("truck.F_tire", "bridge.F"),
+            ("bridge.w", "truck.w_bridge"),
+        ] {
+            system
+                .connect(&format!("{from}[{i}]"), &format!("{to}[{i}]"))
+                .unwrap();
+        }
+    }
+    system
 }

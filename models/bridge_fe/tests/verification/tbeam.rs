@@ -28,16 +28,7 @@ fn tbeam(nx: usize, ny: usize, modes: usize) -> FeDeck {
 /// The orthotropic plate with the section's own (Cusens–Pama) rigidities and its real mass
 /// per area (slab, girder and diaphragm webs smeared: 821.7 kg/m²), D1 = 0.
 fn equivalent_plate(nx: usize, ny: usize, modes: usize) -> FeDeck {
-    let base = PlateParams::default();
-    let eq = TBeamSection::default().equivalent_plate(base.a, base.b, base.h, base.rho);
-    let p = PlateParams {
-        dx: eq.dx,
-        dy: eq.dy,
-        h_torsion: eq.h,
-        d1: Some(0.0),
-        rho: eq.mass_per_area / base.h,
-        ..base
-    };
+    let p = TBeamSection::default().smeared_plate(&PlateParams::default());
     FeDeck::new(FeParams::plate(p, nx, ny, modes)).unwrap()
 }
 

@@ -71,7 +71,7 @@ macro_rules! lookups {
 
 /// The FMU-state calls of a harness's `Fmu` type: `$set` (restore a state: the status),
 /// `free_state` (must succeed and null the slot), `serialize` (the bytes of a state, which
-/// must succeed) and `deserialize` (bytes into `*state`: the status), for the version's
+/// must succeed), `deserialize` (bytes into `*state`: the status) and `restore_bytes`, for the version's
 /// handle, state, byte and status types.
 macro_rules! state_calls {
     ($handle:ty, $state:ty, $byte:ty, $status:ty, $ok:expr, $set:ident) => {
@@ -105,6 +105,15 @@ macro_rules! state_calls {
         pub fn deserialize(&self, c: $handle, bytes: &[$byte], state: &mut $state) -> $status {
             // SAFETY: the slice gives pointer and length; the slot holds null or a live state.
             unsafe { (self.f.deserialize_fmu_state)(c, bytes.as_ptr(), bytes.len(), state) }
+        }
+
+        /// `bytes` deserialized into a fresh slot, restored in `c` and freed, each call of
+        /// which must succeed: an instance continuing from a serialized state.
+        pub fn restore_bytes(&self, c: $handle, bytes: &[$byte]) {
+            let mut state = std::ptr::null_mut();
+            assert_eq!(self.deserialize(c, bytes, &mut state), $ok);
+            assert_eq!(self.$set(c, state), $ok);
+            self.free_state(c, &mut state);
         }
     };
 }
@@ -167,6 +176,16 @@ pub struct Fmu {
 
 impl Fmu {
     lookups!(Functions, |v| v.value_reference);
+
+    /// `generated` (the unit's own description) breaks no FMI 2.0 rule and is what its
+    /// XML reads back to.
+    pub fn assert_legal_and_read_back(&self, generated: &ModelDescription) {
+        assert_eq!(generated.problems(), vec![]);
+        assert_eq!(
+            &self.description, generated,
+            "the XML reads back to the same description"
+        );
+    }
 
     /// The value references of `prefix[1]` … `prefix[count]`.
     pub fn array(&self, prefix: &str, count: usize) -> Vec<u32> {

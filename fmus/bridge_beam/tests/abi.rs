@@ -13,9 +13,7 @@ static FMU: LazyLock<Fmu> = LazyLock::new(|| fmu!(fmi, model_description_xml()))
 
 #[test]
 fn generated_description_is_legal() {
-    let md = &model_info().description;
-    assert_eq!(md.problems(), vec![]);
-    assert_eq!(&FMU.description, md);
+    FMU.assert_legal_and_read_back(&model_info().description);
 }
 
 #[test]

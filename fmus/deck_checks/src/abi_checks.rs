@@ -338,10 +338,7 @@ pub fn fmu_state_rollback_and_serialization_continue_bit_identically(
     fmu.free(a);
 
     let b = master.instantiate();
-    let mut restored = std::ptr::null_mut();
-    assert_eq!(fmu.deserialize(b, &bytes, &mut restored), fmi2OK);
-    assert_eq!(fmu.set_state(b, restored), fmi2OK);
-    fmu.free_state(b, &mut restored);
+    fmu.restore_bytes(b, &bytes);
     assert_eq!(
         crossing(fmu, b, 600, 1000, h, speed),
         first,

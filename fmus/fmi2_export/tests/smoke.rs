@@ -120,10 +120,7 @@ fn every_call_family_reaches_the_core() {
     let bytes = FMU.serialize(c, saved);
     FMU.free_state(c, &mut saved);
     let ahead = run(0.5);
-    let mut restored = null_mut();
-    assert_eq!(FMU.deserialize(c, &bytes, &mut restored), fmi2OK);
-    assert_eq!(FMU.set_state(c, restored), fmi2OK);
-    FMU.free_state(c, &mut restored);
+    FMU.restore_bytes(c, &bytes);
     assert_eq!(run(0.5), ahead);
     // s = u·t = (1, 2) after 1 s, y = 3·s + u.
     assert!((ahead[9] - 8.0).abs() < 1e-12, "{ahead:?}");

@@ -85,11 +85,7 @@ fn run(c: fmi2Component, t0: f64, n: usize, h: f64) -> Vec<Vec<f64>> {
 #[test]
 fn generated_description_is_legal_and_complete() {
     let md = &model_info().description;
-    assert_eq!(md.problems(), vec![]);
-    assert_eq!(
-        &FMU.description, md,
-        "the XML reads back to the same description"
-    );
+    FMU.assert_legal_and_read_back(md);
     // Every model parameter, 2 inputs and 4 outputs per wheel, and the 12 coordinates.
     let (parameters, options) = scalar_fields_of_truck_params();
     assert_eq!(
@@ -374,10 +370,7 @@ fn serialized_state_continues_in_another_instance() {
     FMU.free(a);
 
     let b = master.instantiate();
-    let mut restored: fmi2FMUstate = std::ptr::null_mut();
-    assert_eq!(FMU.deserialize(b, &bytes, &mut restored), fmi2OK);
-    assert_eq!(FMU.set_state(b, restored), fmi2OK);
-    FMU.free_state(b, &mut restored);
+    FMU.restore_bytes(b, &bytes);
     assert_eq!(
         run(b, 0.15, 200, 1e-3),
         expected,

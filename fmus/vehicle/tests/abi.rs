@@ -52,9 +52,7 @@ fn run(c: fmi2Component, t0: f64, n: usize, h: f64) -> Vec<Vec<f64>> {
 
 #[test]
 fn generated_description_is_legal() {
-    let md = &model_info().description;
-    assert_eq!(md.problems(), vec![]);
-    assert_eq!(&FMU.description, md);
+    FMU.assert_legal_and_read_back(&model_info().description);
 }
 
 #[test]
@@ -147,10 +145,7 @@ fn fmu_state_rollback_and_serialization_continue_bit_identically() {
     FMU.free_state(a, &mut saved);
     FMU.free(a);
     let b = master.instantiate();
-    let mut restored: fmi2FMUstate = std::ptr::null_mut();
-    assert_eq!(FMU.deserialize(b, &bytes, &mut restored), fmi2OK);
-    assert_eq!(FMU.set_state(b, restored), fmi2OK);
-    FMU.free_state(b, &mut restored);
+    FMU.restore_bytes(b, &bytes);
     assert_eq!(run(b, 0.15, 200, 1e-3), first);
     let spread = first.iter().map(|o| o[0]).fold(f64::MIN, f64::max)
         - first.iter().map(|o| o[0]).fold(f64::MAX, f64::min);

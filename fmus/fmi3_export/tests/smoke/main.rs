@@ -164,10 +164,7 @@ fn every_call_family_reaches_the_core_and_matches_the_fmi2_build() {
     let bytes = FMU.serialize(c, saved);
     FMU.free_state(c, &mut saved);
     let ahead = run(c, 0.3, 2, 0.1);
-    let mut moved = null_mut();
-    assert_eq!(FMU.deserialize(c, &bytes, &mut moved), fmi3OK);
-    assert_eq!(FMU.restore(c, moved), fmi3OK);
-    FMU.free_state(c, &mut moved);
+    FMU.restore_bytes(c, &bytes);
     assert_eq!(run(c, 0.3, 2, 0.1), ahead);
     assert_eq!(FMU.call(FMU.f.terminate, c), fmi3OK);
     assert_eq!(FMU.float64(c, &VR_Y), ahead[1].to_vec());

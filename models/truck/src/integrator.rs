@@ -42,14 +42,19 @@ const MAX_FRICTION_RATE_DT: f64 = 1.0;
 /// Cap on the split of one sub-step (a state this violent is diverging anyway).
 const MAX_SPLIT: f64 = 256.0;
 
+/// The RK4 steps of one sub-step `dt` from `y`: as many as keep `dt` × the friction
+/// relaxation rate at most [`MAX_FRICTION_RATE_DT`] each (at most [`MAX_SPLIT`]), and their size.
+fn split(sys: &System, y: &StateVec, dt: f64) -> (usize, f64) {
+    let split = (dt * sys.friction_relaxation(y) / MAX_FRICTION_RATE_DT)
+        .ceil()
+        .clamp(1.0, MAX_SPLIT);
+    (split as usize, dt / split)
+}
+
 /// Advances `y` by `n` sub-steps of size `dt` with the contact elevations `r` held.
 pub(crate) fn integrate(sys: &System, y: &mut StateVec, r: &[f64; 6], dt: f64, n: usize) {
     for _ in 0..n {
-        let split = (dt * sys.friction_relaxation(y) / MAX_FRICTION_RATE_DT)
-            .ceil()
-            .clamp(1.0, MAX_SPLIT);
-        let m = split as usize;
-        let h = dt / split;
+        let (m, h) = split(sys, y, dt);
         for _ in 0..m {
             rk4(y, h, |y, _| sys.derivative(y, r));
         }
@@ -68,11 +73,7 @@ pub(crate) fn integrate_ramp(
     n: usize,
 ) {
     for j in 0..n {
-        let split = (dt * sys.friction_relaxation(y) / MAX_FRICTION_RATE_DT)
-            .ceil()
-            .clamp(1.0, MAX_SPLIT);
-        let m = split as usize;
-        let h = dt / split;
+        let (m, h) = split(sys, y, dt);
         for k in 0..m {
             let s = j as f64 * dt + k as f64 * h;
             rk4(y, h, |y, off| sys.derivative(y, &ramp(r0, rate, s + off)));

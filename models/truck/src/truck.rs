@@ -166,24 +166,39 @@ impl Truck {
     /// taken as level over the step (zero-order hold), so a tire damper sees only the wheel's
     /// own velocity. On error the state is unchanged. No heap allocation.
     pub fn step(&mut self, t: f64, h: f64, contact: &[f64; 6]) -> Result<(), TruckError> {
+        let n = self.substeps(t, h, &[contact])?;
+        let mut y = self.y;
+        integrate(&self.sys, &mut y, contact, h / n as f64, n);
+        self.accept(t, h, y, *contact)
+    }
+
+    /// The number of internal sub-steps of a step `h` at `t` on these contact elevations,
+    /// or why there is no such step (checked in this order: the step, the elevations, the
+    /// sub-step limit).
+    fn substeps(&self, t: f64, h: f64, contacts: &[&[f64; 6]]) -> Result<usize, TruckError> {
         if !(h > 0.0 && h.is_finite()) {
             return Err(TruckError::InvalidStep { t, h });
         }
-        check_contact(contact)?;
-        let n = substeps(h, self.dt_max).map_err(|substeps| TruckError::TooManySubsteps {
+        for contact in contacts {
+            check_contact(contact)?;
+        }
+        substeps(h, self.dt_max).map_err(|substeps| TruckError::TooManySubsteps {
             t,
             h,
             substep: self.dt_max,
             substeps,
             limit: MAX_SUBSTEPS,
-        })?;
-        let mut y = self.y;
-        integrate(&self.sys, &mut y, contact, h / n as f64, n);
+        })
+    }
+
+    /// Takes the state `y` integrated over the step `h` from `t`, ending on `contact`,
+    /// unless it diverged (then the state is unchanged).
+    fn accept(&mut self, t: f64, h: f64, y: StateVec, contact: [f64; 6]) -> Result<(), TruckError> {
         if y.iter().any(|v| !v.is_finite()) {
             return Err(TruckError::Diverged { t });
         }
         self.y = y;
-        self.contact = *contact;
+        self.contact = contact;
         self.time = t + h;
         Ok(())
     }
@@ -203,28 +218,11 @@ impl Truck {
         contact: &[f64; 6],
         rate: &[f64; 6],
     ) -> Result<(), TruckError> {
-        if !(h > 0.0 && h.is_finite()) {
-            return Err(TruckError::InvalidStep { t, h });
-        }
         let end: [f64; 6] = std::array::from_fn(|i| contact[i] + rate[i] * h);
-        check_contact(contact)?;
-        check_contact(&end)?;
-        let n = substeps(h, self.dt_max).map_err(|substeps| TruckError::TooManySubsteps {
-            t,
-            h,
-            substep: self.dt_max,
-            substeps,
-            limit: MAX_SUBSTEPS,
-        })?;
+        let n = self.substeps(t, h, &[contact, &end])?;
         let mut y = self.y;
         integrate_ramp(&self.sys, &mut y, contact, rate, h / n as f64, n);
-        if y.iter().any(|v| !v.is_finite()) {
-            return Err(TruckError::Diverged { t });
-        }
-        self.y = y;
-        self.contact = end;
-        self.time = t + h;
-        Ok(())
+        self.accept(t, h, y, end)
     }
 
     /// Time rates of the tire forces (N/s) of the current state on contact elevations

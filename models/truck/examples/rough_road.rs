@@ -101,7 +101,7 @@
 
 use std::error::Error;
 
-use road_model::{Method, RoadParams, RoadProfile, Tracks};
+use road_model::{RoadParams, RoadProfile};
 use truck_model::{Coupling, Crossing, FrictionLaw, Start, TruckParams, cross};
 
 /// 1 mph in m/s (exact: 1609.344 m / 3600 s).
@@ -288,12 +288,9 @@ fn variants() -> Vec<Variant> {
 fn road(roughness: f64, seed: u64) -> Result<RoadProfile, Box<dyn Error + Send + Sync>> {
     Ok(RoadProfile::generate(&RoadParams {
         roughness,
-        method: Method::RecursiveFilter,
-        length: 256.0,
-        samples: 2048,
-        x_start: 0.0,
         seed,
-        tracks: Tracks::Shared,
+        // The rest is the dissertation's road: 256 m in 2048 intervals, the recursive
+        // filter, one profile under both wheel tracks.
         ..RoadParams::default()
     })?)
 }

@@ -2,7 +2,7 @@
 //! few seeds so that it runs with the tests: the peak dynamic increments lie in a plausible
 //! band and grow with the roughness on the same random stream.
 
-use road_model::{Method, RoadParams, RoadProfile, Tracks};
+use road_model::{RoadParams, RoadProfile};
 use truck_model::{Crossing, TruckParams, cross};
 
 /// 40 mph (m/s).
@@ -12,12 +12,9 @@ const SPEED: f64 = 40.0 * 0.44704;
 fn crossing(a: f64, seed: u64) -> Crossing {
     let road = RoadProfile::generate(&RoadParams {
         roughness: a,
-        method: Method::RecursiveFilter,
-        length: 256.0,
-        samples: 2048,
-        x_start: 0.0,
         seed,
-        tracks: Tracks::Shared,
+        // The rest is the dissertation's road: 256 m in 2048 intervals, the recursive
+        // filter, one profile under both wheel tracks.
         ..RoadParams::default()
     })
     .unwrap();

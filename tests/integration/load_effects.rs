@@ -54,6 +54,15 @@ fn plate_params() -> PlateParams {
     }
 }
 
+/// [`plate_params`] with D1 = 0 (no Poisson coupling), the plate whose section acts as the
+/// equivalent beam's.
+fn plate_without_poisson() -> PlateParams {
+    PlateParams {
+        d1: Some(0.0),
+        ..plate_params()
+    }
+}
+
 /// The beam of the same span, `EI = Dx·b`, `m = ρh·b`, damping, 10 modes.
 fn equivalent_beam(p: &PlateParams) -> Beam {
     Beam::new(BeamParams {
@@ -81,10 +90,7 @@ fn relative(a: &[Effects], b: &[Effects], of: impl Fn(&Effects) -> f64) -> f64 {
 
 #[test]
 fn the_plates_section_moment_is_the_beams() {
-    let p = PlateParams {
-        d1: Some(0.0),
-        ..plate_params()
-    };
+    let p = plate_without_poisson();
     let (speed, h) = (25.0, 1e-3);
     let plate = crossing(Plate::new(p.clone()).unwrap(), speed, 0.9, 0.5 * p.a, h);
     let beam = crossing(equivalent_beam(&p), speed, 0.0, 0.5 * p.a, h);
@@ -101,9 +107,8 @@ fn the_plates_section_moment_is_the_beams() {
 #[test]
 fn a_centred_static_load_gives_the_beams_l_p_over_4() {
     let p = PlateParams {
-        d1: Some(0.0),
         zeta: 0.3,
-        ..plate_params()
+        ..plate_without_poisson()
     };
     let h = 1e-3;
     let load = [PointLoad {
@@ -168,10 +173,7 @@ fn a_centred_static_load_gives_the_beams_l_p_over_4() {
 
 #[test]
 fn the_fe_decks_section_moment_is_close_to_the_beams() {
-    let p = PlateParams {
-        d1: Some(0.0),
-        ..plate_params()
-    };
+    let p = plate_without_poisson();
     let (speed, h) = (25.0, 1e-3);
     let fe = FeDeck::new(FeParams::plate(p.clone(), 20, 8, 20)).unwrap();
     let fe = crossing(fe, speed, 0.9, 0.5 * p.a, h);

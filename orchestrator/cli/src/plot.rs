@@ -2,9 +2,8 @@
 //!
 //! The chart is the study report's ([`bridge_study::chart`]): legend beside the plot, a
 //! tooltip naming each line. Partial results (a file that ends with `# INCOMPLETE: …`) are
-//! plotted with the marker in the title. Only SVG is written: a PNG needs a rasterizer with
-//! fonts (resvg and its text stack, some 40 crates), out of proportion to one command; a
-//! browser shows the SVG, and `rsvg-convert`, Inkscape or ImageMagick turn it into a PNG.
+//! plotted with the marker in the title. `--out` names an SVG or a PNG (the same picture:
+//! [`bridge_study::chart::Figure::png`]).
 
 use std::io::{Read, Seek, SeekFrom};
 use std::path::{Path, PathBuf};
@@ -32,7 +31,7 @@ pub(crate) struct Args {
     /// Columns to plot (names or * / ? patterns).
     #[arg(required = true, value_name = "VAR")]
     variables: Vec<String>,
-    /// The SVG file to write; default: the CSV's name with .svg.
+    /// The SVG or PNG file to write (by its extension); default: the CSV's name with .svg.
     #[arg(long)]
     out: Option<PathBuf>,
     /// One panel per variable instead of all in one plot.
@@ -69,12 +68,16 @@ pub(crate) fn main(args: Args) -> Result<ExitCode> {
         .out
         .clone()
         .unwrap_or_else(|| args.csv.with_extension("svg"));
-    if out
+    let png = out
         .extension()
-        .is_none_or(|e| !e.eq_ignore_ascii_case("svg"))
+        .is_some_and(|e| e.eq_ignore_ascii_case("png"));
+    if !png
+        && out
+            .extension()
+            .is_none_or(|e| !e.eq_ignore_ascii_case("svg"))
     {
         return Err(anyhow::anyhow!(
-            "--out {}: only SVG is written (name it .svg; convert with rsvg-convert for a PNG)",
+            "--out {}: only SVG or PNG is written (name it .svg or .png)",
             out.display()
         )
         .context(InvalidInput));
@@ -167,7 +170,14 @@ pub(crate) fn main(args: Args) -> Result<ExitCode> {
         id: "plot".into(),
         panels,
     };
-    std::fs::write(&out, figure.svg()).with_context(|| format!("writing {}", out.display()))?;
+    let bytes = if png {
+        figure
+            .png()
+            .map_err(|e| anyhow::anyhow!("drawing {}: {e}", out.display()))?
+    } else {
+        figure.svg().into_bytes()
+    };
+    std::fs::write(&out, bytes).with_context(|| format!("writing {}", out.display()))?;
     eprintln!("{} written", out.display());
     Ok(ExitCode::SUCCESS)
 }

@@ -10,9 +10,15 @@
 //! no script and no network for hover values. A [`Figure`] stacks panels that share the
 //! width (one per axle, say).
 //!
+//! The same picture as PNG ([`Figure::png`]): the layout calls a [`Canvas`] once per mark,
+//! and the SVG text and the PNG's pixels are two canvases (`svg.rs`, `raster.rs`), so their
+//! positions, lines, colours and labels agree by construction.
+//!
 //! Adding a series to a plot is one more [`Series`] in its [`Chart`]; nothing else changes.
 
-use std::fmt::Write;
+pub mod font;
+mod raster;
+mod svg;
 
 /// Colours that stay apart for the colour-blind (the Tableau 10 start).
 pub const PALETTE: [&str; 8] = [
@@ -169,6 +175,101 @@ const GUTTER: f64 = 80.0;
 /// Width of the legend column.
 const LEGEND: f64 = 260.0;
 const FONT: f64 = 12.0;
+/// Radius of the ring and half the size of the cross markers (px).
+const MARKER_RADIUS: f64 = 4.0;
+
+/// Pixels of the PNG per px of the SVG: 1800 × 800 a panel, sharp when pasted into a
+/// document at the SVG's size.
+pub const PNG_SCALE: f64 = 2.0;
+
+/// How a text is placed on its point.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Anchor {
+    /// The point is the text's start.
+    #[default]
+    Start,
+    /// Its middle.
+    Middle,
+    /// Its end.
+    End,
+}
+
+/// A text of the chart, its baseline's point in px.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Text<'a> {
+    /// x of the anchor point (px).
+    pub x: f64,
+    /// y of the baseline (px).
+    pub y: f64,
+    /// The text.
+    pub text: &'a str,
+    /// Font size (px).
+    pub size: f64,
+    /// Bold.
+    pub bold: bool,
+    /// Where the point is on the text.
+    pub anchor: Anchor,
+    /// Turned by −90° about its point (an y axis label).
+    pub rotated: bool,
+    /// Colour; black when none.
+    pub fill: Option<&'a str>,
+    /// Class in the SVG (what the tests find it by).
+    pub class: Option<&'a str>,
+}
+
+impl<'a> Text<'a> {
+    /// `text` at (x, y) in the chart's font, 12 px, black, anchored at its start.
+    pub fn at(x: f64, y: f64, text: &'a str) -> Self {
+        Self {
+            x,
+            y,
+            text,
+            size: FONT,
+            bold: false,
+            anchor: Anchor::Start,
+            rotated: false,
+            fill: None,
+            class: None,
+        }
+    }
+}
+
+/// A grid line: vertical at x from y0 to y1, or horizontal at y from x0 to x1.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Grid {
+    /// x, y0, y1.
+    Vertical(f64, f64, f64),
+    /// y, x0, x1.
+    Horizontal(f64, f64, f64),
+}
+
+/// What a chart is drawn on, one call per mark in px of the SVG: the SVG text and the PNG's
+/// pixels come from the same calls, so they are the same picture (layout, lines, colours,
+/// labels). A `title` is the mark's hover text (SVG only).
+pub trait Canvas {
+    /// Lines drawn with `clip` stay inside `area`.
+    fn clip(&mut self, clip: &str, area: Area);
+    /// A text.
+    fn text(&mut self, text: &Text<'_>);
+    /// The grid: thin, light grey.
+    fn grid(&mut self, lines: &[Grid]);
+    /// The plot area's frame.
+    fn frame(&mut self, id: &str, area: Area);
+    /// The legend's white box.
+    fn legend_box(&mut self, id: &str, area: Area);
+    /// A translucent rectangle; with a title it is a data band, without a legend sample.
+    fn shade(&mut self, area: Area, color: &str, opacity: f64, title: Option<&str>);
+    /// A horizontal line from x0 to x1 at y, dashed (8 on, 4 off) or solid.
+    fn rule(&mut self, x0: f64, x1: f64, y: f64, color: &str, width: f64, dashed: bool);
+    /// A series' polyline (points in px), clipped to `clip`.
+    fn line(&mut self, clip: &str, points: &[(f64, f64)], color: &str, width: f64, title: &str);
+    /// A marker centred on (x, y); with a title a data point, without a legend sample.
+    fn marker(&mut self, marker: Marker, color: &str, x: f64, y: f64, title: Option<&str>);
+    /// The marks until [`Canvas::end_group`] form one group of `class`.
+    fn group(&mut self, class: &str, title: &str);
+    /// Ends the group.
+    fn end_group(&mut self);
+}
 
 /// Where a panel's plot area lies, in px of the SVG.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -192,13 +293,6 @@ pub fn plot_area(k: usize) -> Area {
         x1: WIDTH - LEGEND - GUTTER,
         y1: top + PANEL_HEIGHT - BOTTOM,
     }
-}
-
-fn esc(text: &str) -> String {
-    text.replace('&', "&amp;")
-        .replace('<', "&lt;")
-        .replace('>', "&gt;")
-        .replace('"', "&quot;")
 }
 
 /// A value for people: up to 4 significant digits, no trailing zeros.
@@ -289,7 +383,7 @@ impl Chart {
         (x, y)
     }
 
-    fn draw(&self, svg: &mut String, id: &str, k: usize) {
+    fn draw(&self, canvas: &mut dyn Canvas, id: &str, k: usize) {
         let area = plot_area(k);
         let ((x0, x1), (y0, y1)) = self.ranges();
         let sx = |x: f64| area.x0 + (x - x0) / (x1 - x0) * (area.x1 - area.x0);
@@ -299,73 +393,46 @@ impl Chart {
             x >= x0 - tolerance && x <= x1 + tolerance && y >= y0 - tolerance && y <= y1 + tolerance
         };
         let clip = format!("{id}-clip{k}");
-        let _ = writeln!(
-            svg,
-            "<clipPath id=\"{clip}\"><rect x=\"{:.1}\" y=\"{:.1}\" width=\"{:.1}\" height=\"{:.1}\"/></clipPath>",
-            area.x0,
-            area.y0,
-            area.x1 - area.x0,
-            area.y1 - area.y0
-        );
-        let _ = writeln!(
-            svg,
-            "<text x=\"{:.1}\" y=\"{:.1}\" font-size=\"15\" font-weight=\"bold\">{}</text>",
-            area.x0,
-            area.y0 - 12.0,
-            esc(&self.title)
-        );
+        canvas.clip(&clip, area);
+        canvas.text(&Text {
+            size: 15.0,
+            bold: true,
+            ..Text::at(area.x0, area.y0 - 12.0, &self.title)
+        });
         // Grid and ticks: thin, light, solid.
-        let mut grid = String::new();
+        let mut grid = Vec::new();
         for t in ticks(x0, x1, 8) {
             let x = sx(t);
-            let _ = write!(grid, "M{x:.1} {:.1}V{:.1}", area.y0, area.y1);
-            let _ = writeln!(
-                svg,
-                "<text x=\"{x:.1}\" y=\"{:.1}\" font-size=\"{FONT}\" text-anchor=\"middle\">{}</text>",
-                area.y1 + 16.0,
-                number(t)
-            );
+            grid.push(Grid::Vertical(x, area.y0, area.y1));
+            canvas.text(&Text {
+                anchor: Anchor::Middle,
+                ..Text::at(x, area.y1 + 16.0, &number(t))
+            });
         }
         for t in ticks(y0, y1, 8) {
             let y = sy(t);
-            let _ = write!(grid, "M{:.1} {y:.1}H{:.1}", area.x0, area.x1);
-            let _ = writeln!(
-                svg,
-                "<text x=\"{:.1}\" y=\"{:.1}\" font-size=\"{FONT}\" text-anchor=\"end\">{}</text>",
-                area.x0 - 6.0,
-                y + 4.0,
-                number(t)
-            );
+            grid.push(Grid::Horizontal(y, area.x0, area.x1));
+            canvas.text(&Text {
+                anchor: Anchor::End,
+                ..Text::at(area.x0 - 6.0, y + 4.0, &number(t))
+            });
         }
-        let _ = writeln!(
-            svg,
-            "<path class=\"grid\" d=\"{grid}\" stroke=\"#e3e3e3\" stroke-width=\"0.8\" fill=\"none\"/>"
-        );
-        let _ = writeln!(
-            svg,
-            "<rect id=\"{id}-area{k}\" class=\"plot-area\" x=\"{:.1}\" y=\"{:.1}\" width=\"{:.1}\" height=\"{:.1}\" fill=\"none\" stroke=\"#444\"/>",
-            area.x0,
-            area.y0,
-            area.x1 - area.x0,
-            area.y1 - area.y0
-        );
-        let _ = writeln!(
-            svg,
-            "<text x=\"{:.1}\" y=\"{:.1}\" font-size=\"13\" text-anchor=\"middle\">{}</text>",
-            (area.x0 + area.x1) / 2.0,
-            area.y1 + 36.0,
-            esc(&self.x_label)
-        );
-        let _ = writeln!(
-            svg,
-            "<text transform=\"translate({:.1} {:.1}) rotate(-90)\" font-size=\"13\" text-anchor=\"middle\">{}</text>",
-            area.x0 - 56.0,
-            (area.y0 + area.y1) / 2.0,
-            esc(&self.y_label)
-        );
+        canvas.grid(&grid);
+        canvas.frame(&format!("{id}-area{k}"), area);
+        canvas.text(&Text {
+            size: 13.0,
+            anchor: Anchor::Middle,
+            ..Text::at((area.x0 + area.x1) / 2.0, area.y1 + 36.0, &self.x_label)
+        });
+        canvas.text(&Text {
+            size: 13.0,
+            anchor: Anchor::Middle,
+            rotated: true,
+            ..Text::at(area.x0 - 56.0, (area.y0 + area.y1) / 2.0, &self.y_label)
+        });
         let (ux, uy) = (&self.units.0, &self.units.1);
         let hover = |label: &str, (x, y): (f64, f64)| {
-            esc(&format!("{label}: {} {ux}, {} {uy}", number(x), number(y)))
+            format!("{label}: {} {ux}, {} {uy}", number(x), number(y))
         };
         let mut omitted: Vec<(String, usize)> = Vec::new();
         for series in &self.series {
@@ -378,15 +445,14 @@ impl Chart {
                         omitted.push((label.clone(), 1));
                         continue;
                     }
-                    let _ = writeln!(
-                        svg,
-                        "<rect class=\"band\" x=\"{:.1}\" y=\"{:.1}\" width=\"{:.1}\" height=\"{:.1}\" fill=\"{c}\" fill-opacity=\"0.12\"><title>{}</title></rect>",
-                        sx(a),
-                        area.y0,
-                        sx(b) - sx(a),
-                        area.y1 - area.y0,
-                        esc(&format!("{label}: {} to {} {ux}", number(from), number(to)))
-                    );
+                    let title = format!("{label}: {} to {} {ux}", number(from), number(to));
+                    let rect = Area {
+                        x0: sx(a),
+                        y0: area.y0,
+                        x1: sx(b),
+                        y1: area.y1,
+                    };
+                    canvas.shade(rect, c, 0.12, Some(&title));
                 }
                 Style::Reference(y) => {
                     if !inside(&(x0, y)) {
@@ -394,72 +460,63 @@ impl Chart {
                         continue;
                     }
                     let py = sy(y);
-                    let _ = writeln!(
-                        svg,
-                        "<g class=\"reference\"><title>{}</title><path d=\"M{:.1} {py:.1}H{:.1}\" stroke=\"{c}\" stroke-width=\"2\" stroke-dasharray=\"8 4\"/>\
-                         <text class=\"reference-value\" x=\"{:.1}\" y=\"{:.1}\" font-size=\"11\" fill=\"{c}\">{}</text></g>",
-                        esc(&format!("{label}: {} {uy}", number(y))),
-                        area.x0,
-                        area.x1,
-                        area.x1 + 4.0,
-                        py + 4.0,
-                        esc(format!("{} {uy}", number(y)).trim_end())
-                    );
+                    canvas.group("reference", &format!("{label}: {} {uy}", number(y)));
+                    canvas.rule(area.x0, area.x1, py, c, 2.0, true);
+                    canvas.text(&Text {
+                        size: 11.0,
+                        fill: Some(c.as_str()),
+                        class: Some("reference-value"),
+                        ..Text::at(
+                            area.x1 + 4.0,
+                            py + 4.0,
+                            format!("{} {uy}", number(y)).trim_end(),
+                        )
+                    });
+                    canvas.end_group();
                 }
                 Style::Line { width, marker } => {
                     let shown: Vec<(f64, f64)> = series
                         .points
                         .iter()
-                        .copied()
                         .filter(|p| p.0.is_finite() && p.1.is_finite())
+                        .map(|&(x, y)| (sx(x), sy(y)))
                         .collect();
-                    let mut d = String::new();
-                    for (i, &(x, y)) in shown.iter().enumerate() {
-                        let _ = write!(
-                            d,
-                            "{}{:.2} {:.2}",
-                            if i == 0 { "M" } else { "L" },
-                            sx(x),
-                            sy(y)
-                        );
-                    }
-                    let _ = writeln!(
-                        svg,
-                        "<path class=\"line\" clip-path=\"url(#{clip})\" d=\"{d}\" stroke=\"{c}\" stroke-width=\"{width}\" fill=\"none\"><title>{}</title></path>",
-                        esc(label)
-                    );
+                    canvas.line(&clip, &shown, c, width, label);
                     if let Some(marker) = marker {
-                        let n = draw_markers(svg, marker, c, series, &inside, &sx, &sy, &hover);
+                        let n = draw_markers(canvas, marker, series, &inside, &sx, &sy, &hover);
                         if n > 0 {
                             omitted.push((label.clone(), n));
                         }
                     }
                 }
                 Style::Markers(marker) => {
-                    let n = draw_markers(svg, marker, c, series, &inside, &sx, &sy, &hover);
+                    let n = draw_markers(canvas, marker, series, &inside, &sx, &sy, &hover);
                     if n > 0 {
                         omitted.push((label.clone(), n));
                     }
                 }
             }
         }
-        self.legend(svg, id, k);
+        self.legend(canvas, id, k);
         if !omitted.is_empty() {
             let what: Vec<String> = omitted
                 .iter()
                 .map(|(label, n)| format!("{label}: {n}"))
                 .collect();
-            let _ = writeln!(
-                svg,
-                "<text class=\"omitted\" x=\"{:.1}\" y=\"{:.1}\" font-size=\"11\" fill=\"#555\">Outside the axes, not drawn: {}</text>",
-                area.x0,
-                area.y1 + 54.0,
-                esc(&what.join("; "))
-            );
+            canvas.text(&Text {
+                size: 11.0,
+                fill: Some("#555"),
+                class: Some("omitted"),
+                ..Text::at(
+                    area.x0,
+                    area.y1 + 54.0,
+                    &format!("Outside the axes, not drawn: {}", what.join("; ")),
+                )
+            });
         }
     }
 
-    fn legend(&self, svg: &mut String, id: &str, k: usize) {
+    fn legend(&self, canvas: &mut dyn Canvas, id: &str, k: usize) {
         let area = plot_area(k);
         let entries: Vec<&Series> = self.series.iter().filter(|s| !s.label.is_empty()).collect();
         if entries.is_empty() {
@@ -474,58 +531,45 @@ impl Chart {
             .map(|w| 14.0 * w.len() as f64 + 4.0)
             .sum::<f64>()
             + 8.0;
-        let _ = writeln!(
-            svg,
-            "<rect id=\"{id}-legend{k}\" class=\"legend\" x=\"{x:.1}\" y=\"{y:.1}\" width=\"{:.1}\" height=\"{height:.1}\" fill=\"white\" stroke=\"#999\"/>",
-            LEGEND - 8.0
+        canvas.legend_box(
+            &format!("{id}-legend{k}"),
+            Area {
+                x0: x,
+                y0: y,
+                x1: x + LEGEND - 8.0,
+                y1: y + height,
+            },
         );
         let mut cy = y + 13.0;
         for (s, lines) in entries.iter().zip(&wrapped) {
             let c = &s.color;
             let (sample_x0, sample_x1) = (x + 6.0, x + 30.0);
-            let _ = write!(
-                svg,
-                "<g class=\"legend-entry\"><title>{}</title>",
-                esc(&s.label)
-            );
+            canvas.group("legend-entry", &s.label);
             match s.style {
                 Style::Band(..) => {
-                    let _ = write!(
-                        svg,
-                        "<rect x=\"{sample_x0:.1}\" y=\"{:.1}\" width=\"{:.1}\" height=\"10\" fill=\"{c}\" fill-opacity=\"0.25\"/>",
-                        cy - 5.0,
-                        sample_x1 - sample_x0
-                    );
+                    let rect = Area {
+                        x0: sample_x0,
+                        y0: cy - 5.0,
+                        x1: sample_x1,
+                        y1: cy + 5.0,
+                    };
+                    canvas.shade(rect, c, 0.25, None);
                 }
-                Style::Reference(_) => {
-                    let _ = write!(
-                        svg,
-                        "<path d=\"M{sample_x0:.1} {cy:.1}H{sample_x1:.1}\" stroke=\"{c}\" stroke-width=\"2\" stroke-dasharray=\"8 4\"/>"
-                    );
-                }
+                Style::Reference(_) => canvas.rule(sample_x0, sample_x1, cy, c, 2.0, true),
                 Style::Line { width, marker } => {
-                    let _ = write!(
-                        svg,
-                        "<path d=\"M{sample_x0:.1} {cy:.1}H{sample_x1:.1}\" stroke=\"{c}\" stroke-width=\"{width}\"/>"
-                    );
+                    canvas.rule(sample_x0, sample_x1, cy, c, width, false);
                     if let Some(m) = marker {
-                        marker_svg(svg, m, c, (sample_x0 + sample_x1) / 2.0, cy, "");
+                        canvas.marker(m, c, (sample_x0 + sample_x1) / 2.0, cy, None);
                     }
                 }
-                Style::Markers(m) => marker_svg(svg, m, c, (sample_x0 + sample_x1) / 2.0, cy, ""),
+                Style::Markers(m) => canvas.marker(m, c, (sample_x0 + sample_x1) / 2.0, cy, None),
             }
             for line in lines {
-                let _ = write!(
-                    svg,
-                    "<text x=\"{:.1}\" y=\"{:.1}\" font-size=\"{FONT}\">{}</text>",
-                    sample_x1 + 6.0,
-                    cy + 4.0,
-                    esc(line)
-                );
+                canvas.text(&Text::at(sample_x1 + 6.0, cy + 4.0, line));
                 cy += 14.0;
             }
             cy += 4.0;
-            svg.push_str("</g>\n");
+            canvas.end_group();
         }
     }
 }
@@ -547,11 +591,9 @@ fn wrap(text: &str, width: usize) -> Vec<String> {
 }
 
 /// Draw the markers of `series` that lie inside the axes; the number left out.
-#[allow(clippy::too_many_arguments)]
 fn draw_markers(
-    svg: &mut String,
+    canvas: &mut dyn Canvas,
     marker: Marker,
-    c: &str,
     series: &Series,
     inside: &dyn Fn(&(f64, f64)) -> bool,
     sx: &dyn Fn(f64) -> f64,
@@ -567,43 +609,10 @@ fn draw_markers(
             omitted += 1;
             continue;
         }
-        marker_svg(svg, marker, c, sx(p.0), sy(p.1), &hover(&series.label, p));
+        let title = hover(&series.label, p);
+        canvas.marker(marker, &series.color, sx(p.0), sy(p.1), Some(&title));
     }
     omitted
-}
-
-/// A marker; with a `title` (a data point, its hover text) it has class `marker`, without
-/// (a legend sample) class `sample`.
-fn marker_svg(svg: &mut String, marker: Marker, c: &str, x: f64, y: f64, title: &str) {
-    let (class, title) = if title.is_empty() {
-        ("sample", String::new())
-    } else {
-        ("marker", format!("<title>{title}</title>"))
-    };
-    let r = 4.0;
-    let _ = match marker {
-        Marker::Dot => write!(
-            svg,
-            "<circle class=\"{class}\" cx=\"{x:.1}\" cy=\"{y:.1}\" r=\"3\" fill=\"{c}\">{title}</circle>"
-        ),
-        Marker::Ring => write!(
-            svg,
-            "<circle class=\"{class}\" cx=\"{x:.1}\" cy=\"{y:.1}\" r=\"{r}\" fill=\"white\" stroke=\"{c}\" stroke-width=\"1.8\">{title}</circle>"
-        ),
-        Marker::Cross => write!(
-            svg,
-            "<path class=\"{class}\" data-x=\"{x:.1}\" data-y=\"{y:.1}\" d=\"M{:.1} {:.1}l8 8m0 -8l-8 8\" stroke=\"{c}\" stroke-width=\"2.2\">{title}</path>",
-            x - r,
-            y - r
-        ),
-        Marker::Square => write!(
-            svg,
-            "<rect class=\"{class}\" data-x=\"{x:.1}\" data-y=\"{y:.1}\" x=\"{:.1}\" y=\"{:.1}\" width=\"7\" height=\"7\" fill=\"white\" stroke=\"{c}\" stroke-width=\"1.8\">{title}</rect>",
-            x - 3.5,
-            y - 3.5
-        ),
-    };
-    svg.push('\n');
 }
 
 impl Figure {
@@ -615,18 +624,31 @@ impl Figure {
         }
     }
 
+    /// Its height (px of the SVG).
+    pub fn height(&self) -> f64 {
+        PANEL_HEIGHT * self.panels.len().max(1) as f64
+    }
+
+    fn paint(&self, canvas: &mut dyn Canvas) {
+        for (k, chart) in self.panels.iter().enumerate() {
+            chart.draw(canvas, &self.id, k);
+        }
+    }
+
     /// The SVG text.
     pub fn svg(&self) -> String {
-        let height = PANEL_HEIGHT * self.panels.len().max(1) as f64;
-        let mut svg = format!(
-            "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{WIDTH}\" height=\"{height}\" viewBox=\"0 0 {WIDTH} {height}\" font-family=\"sans-serif\">\n\
-             <rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
-        );
-        for (k, chart) in self.panels.iter().enumerate() {
-            chart.draw(&mut svg, &self.id, k);
-        }
-        svg.push_str("</svg>\n");
-        svg
+        let mut canvas = svg::SvgCanvas::new(WIDTH, self.height());
+        self.paint(&mut canvas);
+        canvas.finish()
+    }
+
+    /// The same picture as a PNG file's bytes, [`PNG_SCALE`] pixels per px of the SVG, drawn
+    /// by the same layout ([`Canvas`]) with the stroke font of [`font`]; an error names
+    /// what could not be drawn or encoded.
+    pub fn png(&self) -> Result<Vec<u8>, String> {
+        let mut canvas = raster::RasterCanvas::new(WIDTH, self.height(), PNG_SCALE)?;
+        self.paint(&mut canvas);
+        canvas.finish()
     }
 }
 
@@ -706,6 +728,169 @@ pub(crate) mod tests {
         assert!(
             svg.contains("Outside the axes, not drawn: table: 2"),
             "{svg}"
+        );
+    }
+
+    /// A pixel of `png` near (x, y) in px of the SVG (within one pixel of the PNG) of colour
+    /// `hex`, to 24 levels a channel (anti-aliasing).
+    pub(crate) fn has_colour_near(png: &tiny_skia::Pixmap, (x, y): (f64, f64), hex: &str) -> bool {
+        let want: Vec<i32> = (0..3)
+            .map(|k| i32::from_str_radix(&hex[1 + 2 * k..3 + 2 * k], 16).unwrap())
+            .collect();
+        let (px, py) = ((x * PNG_SCALE) as i64, (y * PNG_SCALE) as i64);
+        (-1..=1).any(|dx| {
+            (-1..=1).any(|dy| {
+                let (Ok(x), Ok(y)) = (u32::try_from(px + dx), u32::try_from(py + dy)) else {
+                    return false;
+                };
+                let Some(p) = png.pixel(x, y) else {
+                    return false;
+                };
+                let c = p.demultiply();
+                [c.red(), c.green(), c.blue()]
+                    .iter()
+                    .zip(&want)
+                    .all(|(&got, &w)| (i32::from(got) - w).abs() <= 24)
+            })
+        })
+    }
+
+    /// Dark pixels (a text's strokes) in the box of px of the SVG from (x0, y0) to (x1, y1).
+    pub(crate) fn dark_pixels(
+        png: &tiny_skia::Pixmap,
+        (x0, y0): (f64, f64),
+        (x1, y1): (f64, f64),
+    ) -> usize {
+        let s = PNG_SCALE;
+        let mut n = 0;
+        for y in (y0 * s) as u32..(y1 * s) as u32 {
+            for x in (x0 * s) as u32..(x1 * s) as u32 {
+                if let Some(p) = png.pixel(x, y) {
+                    let c = p.demultiply();
+                    if u32::from(c.red()) + u32::from(c.green()) + u32::from(c.blue()) < 300 {
+                        n += 1;
+                    }
+                }
+            }
+        }
+        n
+    }
+
+    /// The PNG is the SVG's picture: its size, the series' colours where the SVG puts their
+    /// points, text where the SVG writes its labels, white where it draws nothing.
+    #[test]
+    fn the_png_draws_what_the_svg_draws_where_it_draws_it() {
+        let chart = Chart {
+            title: "Impact versus speed".into(),
+            x_label: "speed (km/h)".into(),
+            y_label: "impact (%)".into(),
+            series: vec![
+                Series::band("on the deck", color(2), 62.0, 70.0),
+                Series::line(
+                    "two-way: mean",
+                    color(0),
+                    vec![(60.0, 10.0), (70.0, 20.0), (80.0, 15.0)],
+                )
+                .with_markers(2.0, Marker::Dot),
+                Series::markers(
+                    "published",
+                    color(3),
+                    Marker::Cross,
+                    vec![(65.0, 5.0), (75.0, 25.0)],
+                ),
+                Series::reference("AASHTO", "#000000", 21.05),
+            ],
+            units: ("km/h".into(), "%".into()),
+            ..Chart::default()
+        };
+        let figure = Figure::single("t", chart);
+        let (svg, png) = (figure.svg(), figure.png().unwrap());
+        let png = tiny_skia::Pixmap::decode_png(&png).unwrap();
+        assert_eq!((png.width(), png.height()), (1800, 800));
+        let markers = elements(&svg, "marker");
+        assert_eq!(markers.len(), 5, "{svg}");
+        for marker in markers {
+            let c = if marker.contains(color(0)) {
+                color(0)
+            } else {
+                color(3)
+            };
+            let at = marker_position(marker);
+            assert!(
+                has_colour_near(&png, at, c),
+                "{c} missing at {at:?}: {marker}"
+            );
+        }
+        // The line between its points (the middle of its first segment).
+        let line = elements(&svg, "line")[0];
+        let d = &line[line.find(" d=\"M").unwrap() + 5..];
+        let numbers: Vec<f64> = d[..d.find('"').unwrap()]
+            .split(['L', ' '])
+            .filter_map(|v| v.parse().ok())
+            .collect();
+        let middle = (
+            (numbers[0] + numbers[2]) / 2.0,
+            (numbers[1] + numbers[3]) / 2.0,
+        );
+        assert!(
+            has_colour_near(&png, middle, color(0)),
+            "line at {middle:?}"
+        );
+        // The reference line's dashes, the value beside it, the title and the legend's texts.
+        let area = plot_area(0);
+        let reference = elements(&svg, "reference-value")[0];
+        let (rx, ry) = (
+            attribute(reference, "x").unwrap(),
+            attribute(reference, "y").unwrap(),
+        );
+        assert!(has_colour_near(&png, (area.x0 + 2.0, ry - 4.0), "#000000"));
+        assert!(dark_pixels(&png, (rx, ry - 9.0), (rx + 30.0, ry + 1.0)) > 10);
+        assert!(
+            dark_pixels(
+                &png,
+                (area.x0, area.y0 - 24.0),
+                (area.x0 + 150.0, area.y0 - 10.0)
+            ) > 50,
+            "title"
+        );
+        assert!(
+            dark_pixels(
+                &png,
+                (area.x0 + 200.0, area.y1 + 26.0),
+                (area.x1 - 200.0, area.y1 + 40.0)
+            ) > 30,
+            "x label"
+        );
+        let legend = elements(&svg, "legend")[0];
+        let (lx, ly) = (
+            attribute(legend, "x").unwrap(),
+            attribute(legend, "y").unwrap(),
+        );
+        assert!(
+            dark_pixels(&png, (lx + 36.0, ly + 6.0), (lx + 200.0, ly + 20.0)) > 30,
+            "legend"
+        );
+        // The band, translucent; nothing drawn in the page's corner.
+        let band = elements(&svg, "band")[0];
+        let (bx, bw) = (
+            attribute(band, "x").unwrap(),
+            attribute(band, "width").unwrap(),
+        );
+        let greenish = (0..(bw * PNG_SCALE) as u32).any(|dx| {
+            let p = png.pixel(
+                (bx * PNG_SCALE) as u32 + dx,
+                ((area.y0 + 5.0) * PNG_SCALE) as u32,
+            );
+            p.is_some_and(|p| {
+                let c = p.demultiply();
+                c.green() > c.red() + 8 && c.red() > 200
+            })
+        });
+        assert!(greenish, "the band's translucent green");
+        let corner = png.pixel(2, 2).unwrap().demultiply();
+        assert_eq!(
+            (corner.red(), corner.green(), corner.blue()),
+            (255, 255, 255)
         );
     }
 }

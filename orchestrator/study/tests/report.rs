@@ -388,3 +388,126 @@ fn the_report_explains_the_deck_mass_and_plots_both_decks() {
         assert!(section.contains(&needle), "{needle} missing from {section}");
     }
 }
+
+/// The (x, y) and colour of every data point the SVG draws as a filled dot or a cross and
+/// no later marker covers (a ring's white centre over a dot is in both pictures).
+fn svg_points(svg: &str) -> Vec<((f64, f64), String)> {
+    let attribute = |element: &str, name: &str| -> Option<String> {
+        let start = element.find(&format!(" {name}=\""))? + name.len() + 3;
+        Some(element[start..start + element[start..].find('"')?].to_owned())
+    };
+    let markers: Vec<((f64, f64), Option<String>)> = svg
+        .match_indices("class=\"marker\"")
+        .filter_map(|(i, _)| {
+            let open = svg[..i].rfind('<')?;
+            let element = &svg[open..i + svg[i..].find('>')?];
+            let number = |name: &str| attribute(element, name)?.parse::<f64>().ok();
+            let at = number("cx")
+                .zip(number("cy"))
+                .or_else(|| number("data-x").zip(number("data-y")))?;
+            let colour = if element.starts_with("<circle") {
+                attribute(element, "fill").filter(|c| c != "white")
+            } else if element.contains("l8 8m0 -8l-8 8") {
+                attribute(element, "stroke")
+            } else {
+                None
+            };
+            Some((at, colour))
+        })
+        .collect();
+    markers
+        .iter()
+        .enumerate()
+        .filter_map(|(k, (at, colour))| {
+            let covered = markers[k + 1..]
+                .iter()
+                .any(|(p, _)| (p.0 - at.0).hypot(p.1 - at.1) < 6.0);
+            Some((*at, colour.clone()?)).filter(|_| !covered)
+        })
+        .collect()
+}
+
+/// Whether a pixel within 3 of (x, y) (px of the SVG, 2 pixels a px) has `hex`'s colour,
+/// to 24 levels a channel (a marker is 6 pixels across or more).
+fn colour_near(png: &tiny_skia::Pixmap, (x, y): (f64, f64), hex: &str) -> bool {
+    let want: Vec<i32> = (0..3)
+        .map(|k| i32::from_str_radix(&hex[1 + 2 * k..3 + 2 * k], 16).unwrap())
+        .collect();
+    let (px, py) = ((2.0 * x) as i64, (2.0 * y) as i64);
+    (-3..=3).any(|dx| {
+        (-3..=3).any(|dy| {
+            let (Ok(x), Ok(y)) = (u32::try_from(px + dx), u32::try_from(py + dy)) else {
+                return false;
+            };
+            png.pixel(x, y).is_some_and(|p| {
+                let c = p.demultiply();
+                [c.red(), c.green(), c.blue()]
+                    .iter()
+                    .zip(&want)
+                    .all(|(&got, &w)| (i32::from(got) - w).abs() <= 24)
+            })
+        })
+    })
+}
+
+/// Every plot is also a PNG beside its SVG: the SVG's size at 2 pixels a px, its points in
+/// their colours where the SVG puts them, its title's text drawn; a PNG that cannot be
+/// written is an error naming it, and no report.
+#[test]
+fn every_plot_is_also_a_png_of_the_same_picture() {
+    let dir = tempfile::tempdir().unwrap();
+    let about = Provenance {
+        version: "9.9.9".into(),
+        date: "2026-12-22 15:00 UTC".into(),
+        command_line: "cosim study".into(),
+    };
+    let files = write_report(&synthetic(), dir.path(), &about).unwrap();
+    let svgs: Vec<_> = files
+        .all
+        .iter()
+        .filter(|p| p.extension().is_some_and(|e| e == "svg"))
+        .collect();
+    assert_eq!(svgs.len(), 5, "{:?}", files.all);
+    for svg_path in svgs {
+        let png_path = svg_path.with_extension("png");
+        assert!(files.all.contains(&png_path), "{png_path:?} not written");
+        let svg = std::fs::read_to_string(svg_path).unwrap();
+        let png = tiny_skia::Pixmap::decode_png(&std::fs::read(&png_path).unwrap()).unwrap();
+        let size = |name: &str| -> f64 {
+            let at = svg.find(&format!(" {name}=\"")).unwrap() + name.len() + 3;
+            svg[at..at + svg[at..].find('"').unwrap()].parse().unwrap()
+        };
+        assert_eq!(
+            (f64::from(png.width()), f64::from(png.height())),
+            (2.0 * size("width"), 2.0 * size("height")),
+            "{png_path:?}"
+        );
+        for (at, colour) in svg_points(&svg) {
+            assert!(
+                colour_near(&png, at, &colour),
+                "{png_path:?}: no {colour} at {at:?}"
+            );
+        }
+        // The first panel's title: dark strokes from x = 78 px, baseline at y = 22 px.
+        let dark = (2 * 10..2 * 22)
+            .flat_map(|y| (2 * 78..2 * 300).map(move |x| (x, y)))
+            .filter(|&(x, y)| png.pixel(x, y).is_some_and(|p| p.demultiply().red() < 100))
+            .count();
+        assert!(dark > 100, "{png_path:?}: {dark} title pixels");
+    }
+    let impact = std::fs::read_to_string(dir.path().join("impact_vs_speed.svg")).unwrap();
+    assert!(
+        svg_points(&impact).len() >= 6,
+        "the means and published points are checked"
+    );
+    // A PNG that cannot be written (a folder in its place) fails the report, naming it.
+    let blocked = tempfile::tempdir().unwrap();
+    std::fs::create_dir(blocked.path().join("tire_forces.png")).unwrap();
+    let error = write_report(&synthetic(), blocked.path(), &about)
+        .unwrap_err()
+        .to_string();
+    assert!(
+        error.contains("cannot write") && error.contains("tire_forces.png"),
+        "{error}"
+    );
+}

@@ -289,9 +289,22 @@ fn plot_writes_an_svg_of_the_chosen_columns_against_time() {
         "{}",
         stderr(&output)
     );
-    let output = plot(&["faulty.y", "--out", "x.png"]);
+    // A PNG of the same picture: 2 pixels a px of the SVG's 900 × 400.
+    let x_png = dir.path().join("x.png");
+    let output = plot(&["faulty.y", "--out", x_png.to_str().unwrap()]);
+    assert!(output.status.success(), "{}", stderr(&output));
+    let png = std::fs::read(&x_png).unwrap();
+    assert_eq!(&png[..8], b"\x89PNG\r\n\x1a\n");
+    let be = |at: usize| u32::from_be_bytes(png[at..at + 4].try_into().unwrap());
+    assert_eq!((&png[12..16], be(16), be(20)), (&b"IHDR"[..], 1800, 800));
+    let x_jpg = dir.path().join("x.jpg");
+    let output = plot(&["faulty.y", "--out", x_jpg.to_str().unwrap()]);
     assert_eq!(output.status.code(), Some(2));
-    assert!(stderr(&output).contains("only SVG"), "{}", stderr(&output));
+    assert!(
+        stderr(&output).contains("only SVG or PNG"),
+        "{}",
+        stderr(&output)
+    );
 }
 
 #[test]

@@ -267,6 +267,13 @@ fn the_report_is_true_to_the_run_and_a_rerun_leaves_no_stale_files() {
     };
     assert_eq!(histories(out.path()).len(), 2);
     assert!(out.path().join("side_studies.svg").is_file());
+    // Every plot also as PNG beside its SVG.
+    for entry in std::fs::read_dir(out.path()).unwrap() {
+        let svg = entry.unwrap().path();
+        if svg.extension().is_some_and(|e| e == "svg") {
+            assert!(svg.with_extension("png").is_file(), "{svg:?} has no PNG");
+        }
+    }
     let stdout = study(&[
         "--speeds",
         "60",
@@ -280,7 +287,8 @@ fn the_report_is_true_to_the_run_and_a_rerun_leaves_no_stale_files() {
     assert_eq!(histories(out.path()), ["two-way_60mph_seed1.csv"]);
     assert!(!out.path().join("ssp").exists(), "stale ssp/ kept");
     assert!(
-        !out.path().join("side_studies.svg").exists(),
+        !out.path().join("side_studies.svg").exists()
+            && !out.path().join("side_studies.png").exists(),
         "stale side-study plot kept"
     );
     assert_eq!(

@@ -65,6 +65,10 @@ fn a_small_traffic_study_writes_its_tables_and_collects_the_same_from_a_plan() {
         assert!(lo <= s && s <= hi && s > 0.0, "{r:?}");
     }
     assert!(read("report.html").contains("<svg"));
+    for png in ["return_levels.png", "dynamic_ratios.png"] {
+        let bytes = std::fs::read(out.path().join(png)).unwrap();
+        assert!(bytes.starts_with(b"\x89PNG\r\n\x1a\n"), "{png}");
+    }
     // The same study as a plan: every case run by --run-case, then --collect.
     let plan = tempfile::tempdir().unwrap();
     let dir = plan.path().join("plan");

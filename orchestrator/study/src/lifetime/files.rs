@@ -13,7 +13,7 @@ use super::outcome::{Dynamic, EffectStats};
 use super::statics::Statics;
 
 /// The files the traffic study writes (removed before a study writes them again).
-pub const OWNED: [&str; 7] = [
+pub const OWNED: [&str; 9] = [
     "vehicles.csv",
     "events.csv",
     "maxima.csv",
@@ -21,6 +21,8 @@ pub const OWNED: [&str; 7] = [
     "influence_lines.csv",
     "return_levels.svg",
     "dynamic_ratios.svg",
+    "return_levels.png",
+    "dynamic_ratios.png",
 ];
 
 /// Each effect's column name with its unit: `w_mon_m`, `M_mon_Nm`, `V_mon_N`, `w_sec1_m`, …

@@ -323,7 +323,15 @@ fn finish(
     {
         let svg = fig.svg();
         let path = dir.join(file);
+        let png_path = path.with_extension("png");
         std::fs::write(&path, &svg).map_err(|cause| ApiError::Io { path, cause })?;
+        // The same picture as PNG beside it (crate::chart::Figure::png).
+        let path = png_path;
+        let png = fig.png().map_err(|e| ApiError::Io {
+            path: path.clone(),
+            cause: std::io::Error::other(e),
+        })?;
+        std::fs::write(&path, png).map_err(|cause| ApiError::Io { path, cause })?;
         svgs.push(svg);
     }
     let trucks = s.vehicles.len();

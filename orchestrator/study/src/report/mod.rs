@@ -43,6 +43,14 @@ pub enum ReportError {
         /// Why.
         message: String,
     },
+    /// A plot's PNG could not be drawn or encoded.
+    #[error("cannot write {path}: {message}")]
+    Png {
+        /// The file.
+        path: PathBuf,
+        /// Why.
+        message: String,
+    },
 }
 
 /// What the report says about the run itself: the program, when, and the command typed.
@@ -91,9 +99,10 @@ fn utc_now() -> String {
 
 /// Files and folders a study writes into its output folder; [`clear_previous`] removes
 /// exactly these, so a re-run leaves nothing of an earlier one.
-pub const OWNED_FILES: [&str; 16] = [
+pub const OWNED_FILES: [&str; 22] = [
     "report.html",
     "impact_plate_and_fe.svg",
+    "impact_plate_and_fe.png",
     "manifest.json",
     "independent.txt",
     "dependent.txt",
@@ -108,6 +117,11 @@ pub const OWNED_FILES: [&str; 16] = [
     "tire_forces.svg",
     "side_studies.svg",
     "along_the_span.svg",
+    "impact_vs_speed.png",
+    "deflection_histories.png",
+    "tire_forces.png",
+    "side_studies.png",
+    "along_the_span.png",
 ];
 
 /// Folders the study owns: (folder, extensions of the files in it it writes), a folder
@@ -170,14 +184,14 @@ pub struct ReportFiles {
 
 /// Write a report file, never through a symbolic link at its name
 /// (`orchestrator::confine::create_file`).
-pub(crate) fn write_file(path: &Path, text: &str) -> Result<PathBuf, ReportError> {
+pub(crate) fn write_file(path: &Path, bytes: impl AsRef<[u8]>) -> Result<PathBuf, ReportError> {
     let fail = |source| ReportError::Io {
         path: path.to_owned(),
         source,
     };
     let mut file =
         orchestrator::confine::create_file(path).map_err(|e| fail(std::io::Error::other(e)))?;
-    std::io::Write::write_all(&mut file, text.as_bytes()).map_err(fail)?;
+    std::io::Write::write_all(&mut file, bytes.as_ref()).map_err(fail)?;
     Ok(path.to_owned())
 }
 
@@ -188,13 +202,22 @@ pub fn write_report(
     about: &Provenance,
 ) -> Result<ReportFiles, ReportError> {
     let mut all = csv_files::write_all(results, out_dir)?;
-    let svgs = plots::draw_all(results)?;
-    for (name, svg) in &svgs {
-        all.push(write_file(&out_dir.join(format!("{name}.svg")), svg)?);
+    // Every plot as SVG (in the page too) and, beside it, as PNG: the same picture.
+    let mut svgs = Vec::new();
+    for (name, figure) in plots::draw_all(results)? {
+        let svg = figure.svg();
+        all.push(write_file(&out_dir.join(format!("{name}.svg")), &svg)?);
+        let path = out_dir.join(format!("{name}.png"));
+        let png = figure.png().map_err(|message| ReportError::Png {
+            path: path.clone(),
+            message,
+        })?;
+        all.push(write_file(&path, png)?);
+        svgs.push((name, svg));
     }
     let html = write_file(
         &out_dir.join("report.html"),
-        &html::page(results, &svgs, about),
+        html::page(results, &svgs, about),
     )?;
     all.push(html.clone());
     Ok(ReportFiles { html, all })

@@ -30,20 +30,20 @@ fn coupling_color(c: Coupling) -> &'static str {
     color(Coupling::ALL.iter().position(|&x| x == c).unwrap_or(0))
 }
 
-/// Every plot of the report as (file stem, SVG text).
-pub(crate) fn draw_all(results: &StudyResults) -> Result<Vec<(&'static str, String)>, ReportError> {
-    let mut plots = vec![("impact_vs_speed", impact_vs_speed(results).svg())];
+/// Every plot of the report as (file stem, figure).
+pub(crate) fn draw_all(results: &StudyResults) -> Result<Vec<(&'static str, Figure)>, ReportError> {
+    let mut plots = vec![("impact_vs_speed", impact_vs_speed(results))];
     if !results.traces.is_empty() {
-        plots.push(("deflection_histories", deflection_histories(results).svg()));
-        plots.push(("tire_forces", tire_forces(results).svg()));
-        plots.push(("along_the_span", along_the_span(results).svg()));
+        plots.push(("deflection_histories", deflection_histories(results)));
+        plots.push(("tire_forces", tire_forces(results)));
+        plots.push(("along_the_span", along_the_span(results)));
     }
     if let Some(fe) = &results.fe_companion {
-        plots.push((PLATE_AND_FE, plate_fe::draw(results, fe).svg()));
+        plots.push((PLATE_AND_FE, plate_fe::draw(results, fe)));
     }
     // No side studies run, no plot of them.
     if !results.side_studies.is_empty() {
-        plots.push(("side_studies", side_studies(results).svg()));
+        plots.push(("side_studies", side_studies(results)));
     }
     Ok(plots)
 }
@@ -421,7 +421,8 @@ mod tests {
     #[test]
     fn the_legend_is_beside_the_data_never_over_it() {
         let results = results();
-        for (name, svg) in draw_all(&results).unwrap() {
+        for (name, figure) in draw_all(&results).unwrap() {
+            let svg = figure.svg();
             let areas = elements(&svg, "plot-area");
             let legends = elements(&svg, "legend");
             assert_eq!(areas.len(), legends.len(), "{name}: one legend per panel");

@@ -9,6 +9,15 @@ use bridge_study::results::{
 use bridge_study::static_reference::StaticReference;
 use bridge_study::{Coupling, StudyConfig};
 
+/// The provenance of a test report: a made-up version and date, `command_line`.
+fn about(command_line: &str) -> Provenance {
+    Provenance {
+        version: "9.9.9".into(),
+        date: "2026-12-22 15:00 UTC".into(),
+        command_line: command_line.into(),
+    }
+}
+
 fn synthetic() -> StudyResults {
     let mut config = StudyConfig {
         speeds_mph: vec![40.0, 65.0],
@@ -129,11 +138,7 @@ fn terminal_table_has_every_coupling_and_speed() {
 #[test]
 fn report_files_are_written_and_self_contained() {
     let dir = tempfile::tempdir().unwrap();
-    let about = Provenance {
-        version: "9.9.9".into(),
-        date: "2026-12-15 20:00 UTC".into(),
-        command_line: "cosim study --speeds 40,65 --realizations 2".into(),
-    };
+    let about = about("cosim study --speeds 40,65 --realizations 2");
     let files = write_report(&synthetic(), dir.path(), &about).unwrap();
     let html = std::fs::read_to_string(&files.html).unwrap();
     assert_eq!(html.matches("<svg").count(), 5, "five inline plots");
@@ -196,11 +201,7 @@ fn us_units_reach_the_prose_and_every_speed() {
     let dir = tempfile::tempdir().unwrap();
     let mut results = synthetic();
     results.config.units = bridge_study::units::UnitSystem::Us;
-    let about = Provenance {
-        version: "9.9.9".into(),
-        date: "2026-12-22 14:00 UTC".into(),
-        command_line: "cosim study --units us".into(),
-    };
+    let about = about("cosim study --units us");
     let files = write_report(&results, dir.path(), &about).unwrap();
     let html = std::fs::read_to_string(&files.html).unwrap();
     let table = terminal_table(&results);
@@ -355,11 +356,7 @@ fn the_report_explains_the_deck_mass_and_plots_both_decks() {
     }
     results.fe_companion = Some(Box::new(fe));
     let dir = tempfile::tempdir().unwrap();
-    let about = Provenance {
-        version: "9.9.9".into(),
-        date: "2026-12-21 14:00 UTC".into(),
-        command_line: "cosim study --bridge both".into(),
-    };
+    let about = about("cosim study --bridge both");
     let files = write_report(&results, dir.path(), &about).unwrap();
     let html = std::fs::read_to_string(&files.html).unwrap();
     assert!(dir.path().join("impact_plate_and_fe.svg").is_file());
@@ -456,11 +453,7 @@ fn colour_near(png: &tiny_skia::Pixmap, (x, y): (f64, f64), hex: &str) -> bool {
 #[test]
 fn every_plot_is_also_a_png_of_the_same_picture() {
     let dir = tempfile::tempdir().unwrap();
-    let about = Provenance {
-        version: "9.9.9".into(),
-        date: "2026-12-22 15:00 UTC".into(),
-        command_line: "cosim study".into(),
-    };
+    let about = about("cosim study");
     let files = write_report(&synthetic(), dir.path(), &about).unwrap();
     let svgs: Vec<_> = files
         .all

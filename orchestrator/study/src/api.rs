@@ -228,14 +228,18 @@ fn in_out_folder<T>(dir: &Path, work: impl FnOnce() -> Result<T>) -> Result<T> {
     done
 }
 
-/// The manifest of `study`'s cases (`parts` planned from its configurations).
-fn manifest_of(study: &Study, parts: Vec<record::ManifestPart>) -> Manifest {
+/// The manifest of the cases `parts`, run with `settings`, of the study `about` says.
+pub(crate) fn manifest_of(
+    about: &Provenance,
+    settings: &Settings,
+    parts: Vec<record::ManifestPart>,
+) -> Manifest {
     Manifest {
         format: record::MANIFEST_FORMAT.into(),
         version: env!("CARGO_PKG_VERSION").into(),
-        command_line: study.about.command_line.clone(),
-        iterative: study.settings.iterative,
-        input_derivatives: study.settings.input_derivatives,
+        command_line: about.command_line.clone(),
+        iterative: settings.iterative,
+        input_derivatives: settings.input_derivatives,
         parts,
     }
 }
@@ -258,7 +262,8 @@ pub fn run(study: &Study, progress: &dyn Progress) -> Result<Outcome> {
                 .iter()
                 .map(runner::manifest_part)
                 .collect::<Result<Vec<_>, _>>()?;
-            record::write_manifest(out, &manifest_of(study, parts)).map_err(RunError::from)?;
+            record::write_manifest(out, &manifest_of(&study.about, &study.settings, parts))
+                .map_err(RunError::from)?;
         }
         write(runs, out, &study.about)
     })
@@ -281,7 +286,7 @@ fn plan_into(study: &Study, dir: &Path) -> Result<String> {
             None => runner::plan(c, &study.settings),
         })
         .collect::<Result<Vec<_>, _>>()?;
-    let manifest = manifest_of(study, parts);
+    let manifest = manifest_of(&study.about, &study.settings, parts);
     let path = record::write_manifest(dir, &manifest).map_err(RunError::from)?;
     for (file, dependent) in [("independent.txt", false), ("dependent.txt", true)] {
         let ids: String = manifest

@@ -28,31 +28,30 @@ pub enum BridgeKind {
 }
 
 impl BridgeKind {
+    /// Its name (the study file's `kind`, case names, file names, the report), its unit's
+    /// model identifier and its case-name prefix (none on the plate, so the plate's and FE's
+    /// cases share a folder).
+    fn names(self) -> [&'static str; 3] {
+        match self {
+            BridgeKind::Plate => ["plate", "bridge_plate", ""],
+            BridgeKind::Fe => ["fe", "bridge_fe", "fe_"],
+            BridgeKind::Beam => ["beam", "bridge_beam", "beam_"],
+        }
+    }
+
     /// Name used in the study file's `kind`, case names, file names and the report.
     pub fn name(self) -> &'static str {
-        match self {
-            BridgeKind::Plate => "plate",
-            BridgeKind::Fe => "fe",
-            BridgeKind::Beam => "beam",
-        }
+        self.names()[0]
     }
 
     /// Model identifier of the unit.
     pub fn fmu(self) -> &'static str {
-        match self {
-            BridgeKind::Plate => "bridge_plate",
-            BridgeKind::Fe => "bridge_fe",
-            BridgeKind::Beam => "bridge_beam",
-        }
+        self.names()[1]
     }
 
     /// Case-name prefix: none on the plate, so the plate's and FE's cases share a folder.
     pub fn prefix(self) -> &'static str {
-        match self {
-            BridgeKind::Plate => "",
-            BridgeKind::Fe => "fe_",
-            BridgeKind::Beam => "beam_",
-        }
+        self.names()[2]
     }
 }
 
@@ -436,30 +435,6 @@ pub trait DeckVisitor {
         D::Evaluator: Send;
 }
 
-/// [`DeckFacts`] of any modal deck.
-fn facts_of<D: ModalDeck>(
-    deck: &D,
-    span: f64,
-    loads: &[&WheelLoads],
-    points: &[(f64, f64)],
-    resolution: f64,
-) -> DeckFacts {
-    DeckFacts {
-        frequencies_hz: deck.frequencies_hz(),
-        references: loads
-            .iter()
-            .map(|l| worst_position(deck, span, l, resolution))
-            .collect(),
-        effects: match loads.first() {
-            Some(l) => points
-                .iter()
-                .map(|&p| static_effects(deck, span, l, p, 0.05))
-                .collect(),
-            None => Vec::new(),
-        },
-    }
-}
-
 /// The study file's key of a plate parameter the plate model names by its field.
 fn plate_key(field: &str) -> String {
     let key = match field {
@@ -760,30 +735,31 @@ impl Bridge {
         points: &[(f64, f64)],
         resolution: f64,
     ) -> Result<DeckFacts, StudyError> {
-        let span = self.length();
-        Ok(match self {
-            Bridge::Plate(p) => facts_of(
-                &plate::Plate::new(p.params()).map_err(|e| StudyError::model("deck", e))?,
-                span,
-                loads,
-                points,
-                resolution,
-            ),
-            Bridge::Fe(f) => facts_of(
-                &fe::FeDeck::new(f.params()).map_err(|e| StudyError::model("FE deck", e))?,
-                span,
-                loads,
-                points,
-                resolution,
-            ),
-            Bridge::Beam(b) => facts_of(
-                &beam::Beam::new(b.params()).map_err(|e| StudyError::model("beam", e))?,
-                span,
-                loads,
-                points,
-                resolution,
-            ),
-        })
+        struct Facts<'a>(f64, &'a [&'a WheelLoads], &'a [(f64, f64)], f64);
+        impl DeckVisitor for Facts<'_> {
+            type Output = DeckFacts;
+            fn visit<D: ModalDeck + Sync>(self, deck: D) -> DeckFacts
+            where
+                D::Evaluator: Send,
+            {
+                let Facts(span, loads, points, resolution) = self;
+                DeckFacts {
+                    frequencies_hz: deck.frequencies_hz(),
+                    references: loads
+                        .iter()
+                        .map(|l| worst_position(&deck, span, l, resolution))
+                        .collect(),
+                    effects: match loads.first() {
+                        Some(l) => points
+                            .iter()
+                            .map(|&p| static_effects(&deck, span, l, p, 0.05))
+                            .collect(),
+                        None => Vec::new(),
+                    },
+                }
+            }
+        }
+        self.with_model(Facts(self.length(), loads, points, resolution))
     }
 
     /// Build the deck's model and give it to `visitor`.

@@ -578,6 +578,11 @@ mod tests {
         })
     }
 
+    /// The error of `text` with `sets`, as shown.
+    fn error(text: &str, sets: &[&str]) -> String {
+        parse_text(text, sets).unwrap_err().to_string()
+    }
+
     #[test]
     fn the_written_defaults_read_back_as_the_defaults() {
         let loaded = parse_text(&write_defaults(), &[]).unwrap();
@@ -636,31 +641,23 @@ mod tests {
 
     #[test]
     fn an_unknown_key_is_named_with_its_line() {
-        let e = parse_text(
+        let e = error(
             "speeds = [40]\n\n[bridge]\nkind = \"plate\"\nspam = 3\n",
             &[],
-        )
-        .unwrap_err()
-        .to_string();
+        );
         assert!(e.starts_with("my.toml:5: unknown key bridge.spam"), "{e}");
-        let e = parse_text("sped = [40]\n", &[]).unwrap_err().to_string();
+        let e = error("sped = [40]\n", &[]);
         assert!(e.starts_with("my.toml:1: unknown key sped"), "{e}");
         // A key of another kind is refused by the types.
-        let e = parse_text("[bridge]\nkind = \"plate\"\nei = 1e9\n", &[])
-            .unwrap_err()
-            .to_string();
+        let e = error("[bridge]\nkind = \"plate\"\nei = 1e9\n", &[]);
         assert!(e.starts_with("my.toml:3: unknown key bridge.ei"), "{e}");
     }
 
     #[test]
     fn wrong_types_name_their_line() {
-        let e = parse_text("step = \"fast\"\n", &[])
-            .unwrap_err()
-            .to_string();
+        let e = error("step = \"fast\"\n", &[]);
         assert!(e.starts_with("my.toml:1:"), "{e}");
-        let e = parse_text("[road]\nspacing = \"3 furlongs\"\n", &[])
-            .unwrap_err()
-            .to_string();
+        let e = error("[road]\nspacing = \"3 furlongs\"\n", &[]);
         assert!(
             e.starts_with("my.toml:2:") && e.contains("not a length"),
             "{e}"
@@ -714,9 +711,9 @@ mod tests {
             panic!("{:?}", loaded.config.bridge)
         };
         assert_eq!(fe.nx, 40);
-        let e = parse_text("", &["road.spam=1"]).unwrap_err().to_string();
+        let e = error("", &["road.spam=1"]);
         assert!(e.contains("unknown field `spam`"), "{e}");
-        let e = parse_text("", &["novalue"]).unwrap_err().to_string();
+        let e = error("", &["novalue"]);
         assert!(e.contains("KEY=VALUE"), "{e}");
     }
 
@@ -754,7 +751,7 @@ mod tests {
         )
         .unwrap();
         assert_eq!(set.config, loaded.config);
-        let refused = |text: &str| parse_text(text, &[]).unwrap_err().to_string();
+        let refused = |text: &str| error(text, &[]);
         let e = refused("[[vehicles]]\nkind = \"hs20\"\nspam = 1\n");
         assert!(e.starts_with("my.toml:") && e.contains("spam"), "{e}");
         let invalid = |text: &str| {

@@ -189,7 +189,7 @@ pub(crate) fn loads_to_bridge(
 /// roads, the tires on the deck (after every road's), the recorded columns and the deck's
 /// next free load slot; [`Wiring::finish`] adds the deck and makes the plan.
 pub(crate) struct Wiring {
-    coupling: Coupling,
+    coupling: Option<Coupling>,
     components: Vec<Component>,
     connections: Vec<Connection>,
     tires: Vec<Connection>,
@@ -198,8 +198,9 @@ pub(crate) struct Wiring {
 }
 
 impl Wiring {
-    /// No vehicle yet, coupled by `coupling`, recording the deck's effects.
-    pub(crate) fn new(config: &StudyConfig, coupling: Coupling) -> Self {
+    /// No vehicle yet, coupled by `coupling` (none: constant loads), recording the deck's
+    /// effects.
+    pub(crate) fn new(config: &StudyConfig, coupling: Option<Coupling>) -> Self {
         Self {
             coupling,
             components: Vec::new(),
@@ -222,7 +223,7 @@ impl Wiring {
         }
         self.tires
             .extend(loads_to_bridge(wheels, t, "F_tire", base));
-        if self.coupling == Coupling::TwoWay {
+        if self.coupling == Some(Coupling::TwoWay) {
             self.tires.extend((1..=wheels).map(|i| {
                 let w = format!("w[{}]", base + i);
                 link("bridge", &w, t, &format!("w_bridge[{i}]"))
@@ -236,22 +237,31 @@ impl Wiring {
         self.components.extend([road, truck]);
     }
 
+    /// Add the constant loads `source` (a `moving_loads` unit) of `wheels` loads on the
+    /// deck's next load slots.
+    pub(crate) fn loads(&mut self, source: Component, wheels: usize) {
+        let loads = loads_to_bridge(wheels, &source.name, "F", self.base);
+        self.tires.extend(loads);
+        self.base += wheels;
+        self.components.push(source);
+    }
+
     /// The case `name` of these vehicles on the deck until `stop_time` (s).
     pub(crate) fn finish(
         mut self,
         config: &StudyConfig,
         name: String,
         speed_mph: f64,
-        seed: u32,
+        seed: Option<u32>,
         stop_time: f64,
     ) -> CasePlan {
         self.connections.extend(self.tires);
         self.components.push(bridge(config));
         CasePlan {
             name,
-            coupling: Some(self.coupling),
+            coupling: self.coupling,
             speed_mph,
-            seed: Some(seed),
+            seed,
             components: self.components,
             connections: self.connections,
             stop_time,
@@ -319,7 +329,7 @@ pub fn truck_case(
         hi = hi.max(at_start + travel.max(0.0));
     }
     let roads = (lo - 1.0, hi + 1.0);
-    let mut wiring = Wiring::new(config, coupling);
+    let mut wiring = Wiring::new(config, Some(coupling));
     for (k, (placed, vehicle)) in group.members.iter().enumerate() {
         let road = road_unit(
             config,
@@ -336,7 +346,7 @@ pub fn truck_case(
         );
         wiring.vehicle(road, truck, vehicle.wheels());
     }
-    Ok(wiring.finish(config, name, speed_mph, seed, stop))
+    Ok(wiring.finish(config, name, speed_mph, Some(seed), stop))
 }
 
 /// Constant loads moving across the deck at `speed_mph`, each of `sources` one
@@ -351,9 +361,7 @@ pub fn moving_load_case(
 ) -> CasePlan {
     let speed = StudyConfig::speed(speed_mph);
     let x0 = start_position(config).min(0.0);
-    let mut components = Vec::new();
-    let mut connections = Vec::new();
-    let mut base = 0;
+    let mut wiring = Wiring::new(config, None);
     let mut all = WheelLoads::in_line(&[], &[], 0.0, 0);
     for (k, loads) in sources.iter().enumerate() {
         let rate = loads.rates.first().copied().unwrap_or(1.0);
@@ -369,28 +377,22 @@ pub fn moving_load_case(
             parameters.push((format!("lateral[{}]", i + 1), Value::Real(load.y)));
             parameters.push((format!("force[{}]", i + 1), Value::Real(load.force)));
         }
-        let source = Group::instance("loads", k);
-        connections.extend(loads_to_bridge(loads.forces.len(), &source, "F", base));
-        base += loads.forces.len();
-        all.extend(loads.clone());
-        components.push(Component {
-            name: source,
+        let source = Component {
+            name: Group::instance("loads", k),
             fmu: "moving_loads",
             parameters,
-        });
+        };
+        wiring.loads(source, loads.forces.len());
+        all.extend(loads.clone());
     }
-    components.push(bridge(config));
-    CasePlan {
-        name: format!("{}{name}", config.bridge.kind().prefix()),
-        coupling: None,
+    let name = format!("{}{name}", config.bridge.kind().prefix());
+    wiring.finish(
+        config,
+        name,
         speed_mph,
-        seed: None,
-        components,
-        connections,
-        stop_time: stop_time(config, &all, speed),
-        step: config.step,
-        record: effect_columns(config),
-    }
+        None,
+        stop_time(config, &all, speed),
+    )
 }
 
 /// The dissertation's chapter VII method: the vehicles' wheels as constant loads, each equal

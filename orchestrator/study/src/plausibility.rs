@@ -619,14 +619,21 @@ mod tests {
         assert!(seen >= 2, "{seen} example study files");
     }
 
+    /// The default study with `sets`.
+    fn parsed(sets: &[&str]) -> StudyConfig {
+        let sets: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
+        crate::file::parse(None, String::new(), &sets)
+            .unwrap()
+            .config
+    }
+
     /// The first finding of the default study with `sets`.
     fn refused(sets: &[&str]) -> Finding {
-        let sets: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
-        let loaded = crate::file::parse(None, String::new(), &sets).unwrap();
-        loaded.config.validate().unwrap();
-        let found = findings(&loaded.config).unwrap();
+        let config = parsed(sets);
+        config.validate().unwrap();
+        let found = findings(&config).unwrap();
         assert!(!found.is_empty(), "{sets:?} passed");
-        let e = check(&loaded.config).unwrap_err().to_string();
+        let e = check(&config).unwrap_err().to_string();
         assert!(e.contains("--force"), "{e}");
         found[0].clone()
     }
@@ -636,21 +643,9 @@ mod tests {
         // The engineer: a 30 m beam of EI = 8.75e10 N·m², 14 t/m, under a class 9.
         let beam = ["bridge.kind=beam", "bridge.span=\"30m\"", "vehicle=class9"];
         let with = |extra: &[&'static str]| [&beam[..], extra].concat();
+        let real = parsed(&with(&["bridge.ei=8.75e10", "bridge.mass=14e3"]));
         assert!(
-            findings(
-                &crate::file::parse(
-                    None,
-                    String::new(),
-                    &with(&["bridge.ei=8.75e10", "bridge.mass=14e3"])
-                        .iter()
-                        .map(|s| s.to_string())
-                        .collect::<Vec<_>>()
-                )
-                .unwrap()
-                .config
-            )
-            .unwrap()
-            .is_empty(),
+            findings(&real).unwrap().is_empty(),
             "the engineer's own beam is a real one"
         );
         let f = refused(&with(&["bridge.ei=8.75e7", "bridge.mass=14e3"]));
@@ -697,10 +692,7 @@ mod tests {
         );
         let f = refused(&[CLASS9_LIGHT]);
         assert!(f.message.contains("did you mean t?"), "{}", f.message);
-        let sets = [CLASS9_LIGHT.to_owned()];
-        let mut config = crate::file::parse(None, String::new(), &sets)
-            .unwrap()
-            .config;
+        let mut config = parsed(&[CLASS9_LIGHT]);
         config.plausibility = false;
         check(&config).expect("plausibility = false runs it anyway");
     }

@@ -154,6 +154,14 @@ pub struct CaseRecord {
     pub wall_seconds: f64,
 }
 
+/// `path` is not what it should be, for `reason`.
+fn invalid(path: &Path, reason: impl std::fmt::Display) -> RecordError {
+    RecordError::Invalid {
+        path: path.to_owned(),
+        reason: reason.to_string(),
+    }
+}
+
 fn io(path: &Path) -> impl FnOnce(std::io::Error) -> RecordError + '_ {
     move |cause| RecordError::Io {
         path: path.to_owned(),
@@ -172,14 +180,8 @@ fn read_json<T: serde::de::DeserializeOwned>(path: &Path) -> Result<T, RecordErr
         cap,
         "(no option: a manifest or record is never this large)",
     )
-    .map_err(|e| RecordError::Invalid {
-        path: path.to_owned(),
-        reason: e.to_string(),
-    })?;
-    serde_json::from_str(&text).map_err(|e| RecordError::Invalid {
-        path: path.to_owned(),
-        reason: e.to_string(),
-    })
+    .map_err(|e| invalid(path, e))?;
+    serde_json::from_str(&text).map_err(|e| invalid(path, e))
 }
 
 fn json(value: &impl Serialize, path: &Path, pretty: bool) -> Result<String, RecordError> {
@@ -188,10 +190,7 @@ fn json(value: &impl Serialize, path: &Path, pretty: bool) -> Result<String, Rec
     } else {
         serde_json::to_string(value)
     };
-    text.map_err(|e| RecordError::Invalid {
-        path: path.to_owned(),
-        reason: e.to_string(),
-    })
+    text.map_err(|e| invalid(path, e))
 }
 
 /// Give `file` (a new temporary file, private) the permissions of a file written normally,
@@ -220,18 +219,13 @@ fn temporary(dir: &Path, path: &Path, text: &str) -> Result<tempfile::NamedTempF
 pub fn read_manifest(dir: &Path) -> Result<Manifest, RecordError> {
     let path = dir.join(MANIFEST);
     let manifest: Manifest = read_json(&path)?;
-    check_names(&manifest, dir).map_err(|reason| RecordError::Invalid {
-        path: path.clone(),
-        reason,
-    })?;
+    check_names(&manifest, dir).map_err(|reason| invalid(&path, reason))?;
     if manifest.format != MANIFEST_FORMAT {
-        return Err(RecordError::Invalid {
-            path,
-            reason: format!(
-                "format {:?}, this cosim reads {MANIFEST_FORMAT:?}",
-                manifest.format
-            ),
-        });
+        let reason = format!(
+            "format {:?}, this cosim reads {MANIFEST_FORMAT:?}",
+            manifest.format
+        );
+        return Err(invalid(&path, reason));
     }
     Ok(manifest)
 }
@@ -287,13 +281,10 @@ pub fn read_record(dir: &Path, id: &str) -> Result<Option<CaseRecord>, RecordErr
     }
     let record: CaseRecord = read_json(&path)?;
     if record.format != RECORD_FORMAT || record.id != id {
-        return Err(RecordError::Invalid {
-            path,
-            reason: format!(
-                "not the {RECORD_FORMAT:?} of case {id} (format {:?}, case {:?})",
-                record.format, record.id
-            ),
-        });
+        let (format, case) = (&record.format, &record.id);
+        let reason =
+            format!("not the {RECORD_FORMAT:?} of case {id} (format {format:?}, case {case:?})");
+        return Err(invalid(&path, reason));
     }
     Ok(Some(record))
 }
@@ -303,18 +294,17 @@ pub fn read_record(dir: &Path, id: &str) -> Result<Option<CaseRecord>, RecordErr
 pub fn write_record(dir: &Path, record: &CaseRecord) -> Result<bool, RecordError> {
     let path = record_path(dir, &record.id);
     let folder = dir.join(RECORDS_DIR);
-    let invalid = |reason: String| RecordError::Invalid {
-        path: path.clone(),
-        reason,
-    };
     // The id names the file, and `records/` is never reached through a link.
     orchestrator::confine::plain_relative("case id", &record.id, dir)
-        .map_err(|e| invalid(e.to_string()))?;
+        .map_err(|e| invalid(&path, e))?;
     if record.id.contains('/') {
-        return Err(invalid(format!("case id {:?} holds a '/'", record.id)));
+        return Err(invalid(
+            &path,
+            format!("case id {:?} holds a '/'", record.id),
+        ));
     }
     orchestrator::confine::create_dir_below(dir, Path::new(RECORDS_DIR))
-        .map_err(|e| invalid(e.to_string()))?;
+        .map_err(|e| invalid(&path, e))?;
     // Compact: a study has many records.
     let file = temporary(&folder, &path, &json(record, &path, false)?)?;
     file.as_file().sync_all().map_err(io(&path))?;

@@ -214,6 +214,17 @@ struct Job {
     kind: JobKind,
 }
 
+impl Job {
+    fn new(config: &StudyConfig, plan: CasePlan, keep_trace: bool, kind: JobKind) -> Self {
+        Job {
+            plan,
+            deck_span: config.length(),
+            keep_trace,
+            kind,
+        }
+    }
+}
+
 #[derive(Clone, Copy, PartialEq)]
 enum JobKind {
     Truck,
@@ -589,11 +600,13 @@ fn plan_study(config: &StudyConfig) -> Result<StudyPlan> {
     loads.extend(sides.iter().map(|(_, l)| l));
     let facts = config.bridge.facts(&loads, &config.effect_points())?;
     let static_reference = facts.references[0];
-    let job = |plan, keep_trace, kind| Job {
-        plan,
-        deck_span: config.length(),
-        keep_trace,
-        kind,
+    let first_seed = config.road.first_seed;
+    let job = |plan, keep_trace, kind| Job::new(config, plan, keep_trace, kind);
+    // A truck case of its own kind, named after it (`crawl_two-way_5mph_seed1`).
+    let named = |config: &StudyConfig, coupling, speed, prefix: &str, kind| {
+        let mut plan = truck_case(config, coupling, speed, first_seed)?;
+        plan.name = format!("{prefix}_{}", plan.name);
+        Ok::<_, StudyError>(job(plan, false, kind))
     };
     let couplings = truck_couplings(config);
     let seeds = config.seeds();
@@ -614,7 +627,6 @@ fn plan_study(config: &StudyConfig) -> Result<StudyPlan> {
     let mut side_studies = Vec::new();
     let mut sensitivity = None;
     let mut tire_damping = None;
-    let first_seed = config.road.first_seed;
     if config.side_studies {
         for (k, ((title, loads), r)) in sides.iter().zip(&facts.references[1..]).enumerate() {
             side_studies.push(SideStudy {
@@ -637,25 +649,37 @@ fn plan_study(config: &StudyConfig) -> Result<StudyPlan> {
                 ..config.clone()
             };
             for &speed in &config.speeds_mph {
-                let mut plan = truck_case(&varied, coupling, speed, first_seed)?;
-                plan.name = format!("d1-sensitivity_{}", plan.name);
-                jobs.push(job(plan, false, JobKind::Sensitivity));
+                jobs.push(named(
+                    &varied,
+                    coupling,
+                    speed,
+                    "d1-sensitivity",
+                    JobKind::Sensitivity,
+                )?);
             }
             sensitivity = Some((coupling, d1));
         }
         // The crawl with the vehicle itself: not static when its own bounce does not decay.
         for &coupling in &couplings {
-            let mut plan = truck_case(config, coupling, config.crawl_mph, first_seed)?;
-            plan.name = format!("crawl_{}", plan.name);
-            jobs.push(job(plan, false, JobKind::VehicleCrawl));
+            jobs.push(named(
+                config,
+                coupling,
+                config.crawl_mph,
+                "crawl",
+                JobKind::VehicleCrawl,
+            )?);
         }
         let (other, words) = tire_damping_counterpart(config)?;
         let deck_hz = &facts.frequencies_hz;
         for speed in crate::resonance::tire_damping_speeds(config, deck_hz, &vehicle) {
             for &coupling in &couplings {
-                let mut plan = truck_case(&other, coupling, speed, first_seed)?;
-                plan.name = format!("tire-damping_{}", plan.name);
-                jobs.push(job(plan, false, JobKind::TireDamping));
+                jobs.push(named(
+                    &other,
+                    coupling,
+                    speed,
+                    "tire-damping",
+                    JobKind::TireDamping,
+                )?);
             }
         }
         let study = match vehicle.tire_damping() {
@@ -698,12 +722,7 @@ fn peak_load_jobs(config: &StudyConfig, first: &[Done]) -> Result<Vec<Job>> {
             let seed = done.plan.seed.unwrap_or(0);
             let peaks = done.metrics.peak_axle_tire();
             let plan = peak_load_case(config, done.plan.speed_mph, seed, &peaks)?;
-            Ok(Job {
-                plan,
-                deck_span: config.length(),
-                keep_trace: false,
-                kind: JobKind::Truck,
-            })
+            Ok(Job::new(config, plan, false, JobKind::Truck))
         })
         .collect()
 }
@@ -887,11 +906,6 @@ fn kind_name(kind: JobKind) -> String {
     }
 }
 
-/// The manifest entry of a case, its SSD in `ssp/`.
-fn entry_of(plan: &CasePlan, kind: JobKind, history: bool) -> CaseEntry {
-    case_entry(plan, kind_name(kind), history)
-}
-
 /// The manifest entry of a case of kind `kind` (as the manifest names it), its SSD in `ssp/`.
 pub(crate) fn case_entry(plan: &CasePlan, kind: String, history: bool) -> CaseEntry {
     CaseEntry {
@@ -914,7 +928,7 @@ pub(crate) fn case_entry(plan: &CasePlan, kind: String, history: bool) -> CaseEn
 fn part_of(config: &StudyConfig, jobs: &[Job]) -> Result<ManifestPart> {
     let mut cases: Vec<CaseEntry> = jobs
         .iter()
-        .map(|j| entry_of(&j.plan, j.kind, j.keep_trace))
+        .map(|j| case_entry(&j.plan, kind_name(j.kind), j.keep_trace))
         .collect();
     if config.couplings.contains(&Coupling::PeakLoad) {
         // A peak-load case's name, stop time and records do not depend on its forces: plan it
@@ -927,7 +941,7 @@ fn part_of(config: &StudyConfig, jobs: &[Job]) -> Result<ManifestPart> {
         {
             let seed = job.plan.seed.unwrap_or(0);
             let plan = peak_load_case(config, job.plan.speed_mph, seed, &axle_loads)?;
-            let mut entry = entry_of(&plan, JobKind::Truck, false);
+            let mut entry = case_entry(&plan, kind_name(JobKind::Truck), false);
             entry.depends_on = Some(Dependency {
                 case: job.plan.name.clone(),
                 takes: "peak_axle_tire".into(),
@@ -956,16 +970,28 @@ pub fn plan(config: &StudyConfig, settings: &Settings) -> Result<ManifestPart> {
         write_ssp: true,
         ..settings.clone()
     };
-    let _open = check_units(config, &settings)?;
     let plan = plan_study(config)?;
-    let pool = pool(&settings)?;
-    pool.install(|| {
-        plan.jobs.par_iter().try_for_each(|job| {
-            let system = system_of(&job.plan, &settings.fmu_dir)?;
-            write_case_files(&system, &job.plan.name, &settings)
-        })
-    })?;
+    write_plan(
+        config,
+        &settings,
+        plan.jobs.iter().map(|j| &j.plan).collect(),
+    )?;
     part_of(config, &plan.jobs)
+}
+
+/// Write the SSD of each of `cases` (and the units once) into `ssp/` of `settings.out`.
+pub(crate) fn write_plan(
+    config: &StudyConfig,
+    settings: &Settings,
+    cases: Vec<&CasePlan>,
+) -> Result<()> {
+    let _open = check_units(config, settings)?;
+    pool(settings)?.install(|| {
+        cases.par_iter().try_for_each(|plan| {
+            let system = system_of(plan, &settings.fmu_dir)?;
+            write_case_files(&system, &plan.name, settings)
+        })
+    })
 }
 
 /// Run the case `entry` of the plan in the folder `settings.out` (of the manifest part

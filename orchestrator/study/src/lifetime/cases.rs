@@ -93,7 +93,7 @@ pub fn event_case(
     let steps = ((event.end - t0 + 1.0 / slowest) / config.step).ceil();
     let stop = steps * config.step;
     let roads = (-margin, length + margin);
-    let mut wiring = Wiring::new(config, coupling);
+    let mut wiring = Wiring::new(config, Some(coupling));
     for (k, v) in view.iter().enumerate() {
         let lane = traffic.lanes.get(v.lane - 1).ok_or_else(|| {
             StudyError::invalid(
@@ -121,5 +121,5 @@ pub fn event_case(
         wiring.vehicle(road, truck, 2 * v.loads.len());
     }
     let speed_mph = view[0].speed / us_customary::MPH;
-    Ok(wiring.finish(config, name, speed_mph, config.road.first_seed, stop))
+    Ok(wiring.finish(config, name, speed_mph, Some(config.road.first_seed), stop))
 }

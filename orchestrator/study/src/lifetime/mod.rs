@@ -124,12 +124,7 @@ fn write_plan(
         write_ssp: true,
         ..settings.clone()
     };
-    let _open = runner::check_units(config, &settings)?;
-    let fmu_dir = settings.out.join(SSP_DIR).join(RESOURCES);
-    for (_, _, _, case) in &p.chosen {
-        let system = runner::system_of(case, &fmu_dir)?;
-        runner::write_case_files(&system, &case.name, &settings)?;
-    }
+    runner::write_plan(config, &settings, p.chosen.iter().map(|c| &c.3).collect())?;
     Ok(ManifestPart {
         config: config.clone(),
         deck_span: config.length(),
@@ -200,14 +195,7 @@ pub fn run(
             })
         })?;
     }
-    let manifest = Manifest {
-        format: record::MANIFEST_FORMAT.into(),
-        version: env!("CARGO_PKG_VERSION").into(),
-        command_line: about.command_line.clone(),
-        iterative: settings.iterative,
-        input_derivatives: settings.input_derivatives,
-        parts: vec![part],
-    };
+    let manifest = crate::api::manifest_of(about, settings, vec![part]);
     record::write_manifest(out, &manifest).map_err(RunError::from)?;
     finish(config, out, p, about)
 }

@@ -214,17 +214,6 @@ struct Job {
     kind: JobKind,
 }
 
-impl Job {
-    fn new(config: &StudyConfig, plan: CasePlan, keep_trace: bool, kind: JobKind) -> Self {
-        Job {
-            plan,
-            deck_span: config.length(),
-            keep_trace,
-            kind,
-        }
-    }
-}
-
 #[derive(Clone, Copy, PartialEq)]
 enum JobKind {
     Truck,
@@ -601,12 +590,11 @@ fn plan_study(config: &StudyConfig) -> Result<StudyPlan> {
     let facts = config.bridge.facts(&loads, &config.effect_points())?;
     let static_reference = facts.references[0];
     let first_seed = config.road.first_seed;
-    let job = |plan, keep_trace, kind| Job::new(config, plan, keep_trace, kind);
-    // A truck case of its own kind, named after it (`crawl_two-way_5mph_seed1`).
-    let named = |config: &StudyConfig, coupling, speed, prefix: &str, kind| {
-        let mut plan = truck_case(config, coupling, speed, first_seed)?;
-        plan.name = format!("{prefix}_{}", plan.name);
-        Ok::<_, StudyError>(job(plan, false, kind))
+    let job = |plan, keep_trace, kind| Job {
+        plan,
+        deck_span: config.length(),
+        keep_trace,
+        kind,
     };
     let couplings = truck_couplings(config);
     let seeds = config.seeds();
@@ -649,37 +637,25 @@ fn plan_study(config: &StudyConfig) -> Result<StudyPlan> {
                 ..config.clone()
             };
             for &speed in &config.speeds_mph {
-                jobs.push(named(
-                    &varied,
-                    coupling,
-                    speed,
-                    "d1-sensitivity",
-                    JobKind::Sensitivity,
-                )?);
+                let mut plan = truck_case(&varied, coupling, speed, first_seed)?;
+                plan.name = format!("d1-sensitivity_{}", plan.name);
+                jobs.push(job(plan, false, JobKind::Sensitivity));
             }
             sensitivity = Some((coupling, d1));
         }
         // The crawl with the vehicle itself: not static when its own bounce does not decay.
         for &coupling in &couplings {
-            jobs.push(named(
-                config,
-                coupling,
-                config.crawl_mph,
-                "crawl",
-                JobKind::VehicleCrawl,
-            )?);
+            let mut plan = truck_case(config, coupling, config.crawl_mph, first_seed)?;
+            plan.name = format!("crawl_{}", plan.name);
+            jobs.push(job(plan, false, JobKind::VehicleCrawl));
         }
         let (other, words) = tire_damping_counterpart(config)?;
         let deck_hz = &facts.frequencies_hz;
         for speed in crate::resonance::tire_damping_speeds(config, deck_hz, &vehicle) {
             for &coupling in &couplings {
-                jobs.push(named(
-                    &other,
-                    coupling,
-                    speed,
-                    "tire-damping",
-                    JobKind::TireDamping,
-                )?);
+                let mut plan = truck_case(&other, coupling, speed, first_seed)?;
+                plan.name = format!("tire-damping_{}", plan.name);
+                jobs.push(job(plan, false, JobKind::TireDamping));
             }
         }
         let study = match vehicle.tire_damping() {
@@ -722,7 +698,12 @@ fn peak_load_jobs(config: &StudyConfig, first: &[Done]) -> Result<Vec<Job>> {
             let seed = done.plan.seed.unwrap_or(0);
             let peaks = done.metrics.peak_axle_tire();
             let plan = peak_load_case(config, done.plan.speed_mph, seed, &peaks)?;
-            Ok(Job::new(config, plan, false, JobKind::Truck))
+            Ok(Job {
+                plan,
+                deck_span: config.length(),
+                keep_trace: false,
+                kind: JobKind::Truck,
+            })
         })
         .collect()
 }
@@ -971,11 +952,8 @@ pub fn plan(config: &StudyConfig, settings: &Settings) -> Result<ManifestPart> {
         ..settings.clone()
     };
     let plan = plan_study(config)?;
-    write_plan(
-        config,
-        &settings,
-        plan.jobs.iter().map(|j| &j.plan).collect(),
-    )?;
+    let cases = plan.jobs.iter().map(|j| &j.plan).collect();
+    write_plan(config, &settings, cases)?;
     part_of(config, &plan.jobs)
 }
 

@@ -306,6 +306,24 @@ mod tests {
     }
 
     #[test]
+    fn every_kind_of_the_registry_reads_back_and_stands_on_its_weight() {
+        for example in Vehicle::examples() {
+            let table = toml::Value::try_from(&example).unwrap();
+            let text = format!("{table:?}");
+            assert_eq!(Vehicle::deserialize(table).unwrap(), example, "{text}");
+            let facts = example.model().unwrap();
+            let total: f64 = facts.loads.forces.iter().sum();
+            assert!(
+                total > 0.0 && facts.wheels() == 2 * facts.axle_names.len(),
+                "{text}"
+            );
+            assert_eq!(facts.c_tire.len(), facts.wheels());
+            let (other, _) = example.tire_damping_counterpart().unwrap();
+            assert_ne!(other.model().unwrap().c_tire, facts.c_tire, "{text}");
+        }
+    }
+
+    #[test]
     fn a_vehicle_of_its_own_needs_every_key() {
         let e = Vehicle::Vehicle(VehicleUnit {
             axles: Some(2),

@@ -24,9 +24,11 @@
 //! literature as parameter sets; [`system`] the wheels, forces and equations of motion;
 //! [`vehicle`] state, stepping and outputs; `modes` the linear
 //! natural frequencies and damped modes ([`Mode`]); `seam` the vehicle as a
-//! `vehicle_api::VehicleModel`.
+//! `vehicle_api::VehicleModel`; `axles` a vehicle known by its axle loads alone as a
+//! [`table::Table`].
 #![forbid(unsafe_code)]
 
+mod axles;
 mod error;
 mod modes;
 pub mod params;
@@ -36,6 +38,7 @@ pub mod system;
 pub mod table;
 pub mod vehicle;
 
+pub use axles::GROUP_SPACING;
 pub use error::VehicleError;
 pub use modes::Mode;
 pub use params::{AXLES, G, VehicleParams, WHEELS};

@@ -68,6 +68,16 @@ pub struct Table {
     /// Tire damping per wheel of each axle (N·s/m), ≥ 0.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub c_tire: Option<Vec<f64>>,
+    /// Load-equalizing group of each axle: consecutive axles with one nonzero number share
+    /// their load (a tandem or tridem); 0: its own suspension (none without a preset).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub group: Option<Vec<i32>>,
+    /// Each equalizer's inertia reduced to its mounts (kg), > 0; default 30.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub m_equalizer: Option<f64>,
+    /// Each equalizer's damping reduced to its mounts (N·s/m), ≥ 0; default 30 000.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub c_equalizer: Option<f64>,
 }
 
 /// The parameters of a preset by name, or of a `.ssv` parameter file read by `read`.
@@ -98,7 +108,7 @@ fn preset(name: &str, read: ReadFile<'_>) -> Result<VehicleParams, TableError> {
 }
 
 /// `e` named as the table names its keys: `k_susp[2]` is the table's `k_susp`, axle 2.
-fn table_error(e: VehicleError) -> TableError {
+pub(crate) fn table_error(e: VehicleError) -> TableError {
     match e {
         VehicleError::InvalidParameter {
             name,
@@ -122,12 +132,34 @@ fn table_error(e: VehicleError) -> TableError {
     }
 }
 
+/// `list` into `target` (one value per axle), or the error of key `key`.
+fn per_axle<T: Copy + std::fmt::Debug>(
+    key: &str,
+    list: &[T],
+    target: &mut [T],
+) -> Result<(), TableError> {
+    if list.len() != target.len() {
+        return Err(TableError::key(
+            key,
+            format!("{list:?}"),
+            format!(
+                "has {} value(s), must have one per axle ({})",
+                list.len(),
+                target.len()
+            ),
+        ));
+    }
+    target.copy_from_slice(list);
+    Ok(())
+}
+
 impl Table {
-    /// Every key of `p` given, beside the preset `preset` (which keeps what the table has no
-    /// key for, the axle groups).
+    /// Every key of `p` given (the axle groups and equalizers when there are groups), beside
+    /// the preset `preset`.
     pub fn of_params(p: &VehicleParams, preset: Option<String>) -> Self {
         let n = p.axles;
         let list = |v: &[f64; AXLES]| Some(v[..n].to_vec());
+        let grouped = p.group[..n].iter().any(|&g| g != 0);
         Self {
             preset,
             tire_damping: None,
@@ -142,6 +174,9 @@ impl Table {
             c_susp: list(&p.c_susp),
             k_tire: list(&p.k_tire),
             c_tire: list(&p.c_tire),
+            group: grouped.then(|| p.group[..n].to_vec()),
+            m_equalizer: grouped.then_some(p.m_equalizer),
+            c_equalizer: grouped.then_some(p.c_equalizer),
         }
     }
 
@@ -206,18 +241,17 @@ impl Table {
             ("c_tire", &c_tire, &mut base.c_tire),
         ] {
             match value {
-                Some(list) if list.len() == n => target[..n].copy_from_slice(list),
-                Some(list) => {
-                    return Err(TableError::key(
-                        key,
-                        format!("{list:?}"),
-                        format!("has {} value(s), must have one per axle ({n})", list.len()),
-                    ));
-                }
+                Some(list) => per_axle(key, list, &mut target[..n])?,
                 None if !given => return Err(missing(key)),
                 None => {}
             }
         }
+        // Optional even without a preset: no groups, the default equalizers.
+        if let Some(list) = &self.group {
+            per_axle("group", list, &mut base.group[..n])?;
+        }
+        base.m_equalizer = self.m_equalizer.unwrap_or(base.m_equalizer);
+        base.c_equalizer = self.c_equalizer.unwrap_or(base.c_equalizer);
         base.validate().map_err(table_error)?;
         Ok(base)
     }
@@ -285,6 +319,10 @@ impl VehicleTable for Table {
     /// The `half_car` preset's parameters, every key given.
     fn example() -> Self {
         Self::of_preset(Preset::HalfCar)
+    }
+
+    fn of_axles(loads: &[f64], spacings: &[f64], track: f64) -> Option<Result<Self, TableError>> {
+        Some(Table::weighed(loads, spacings, track))
     }
 
     fn parameter_file(&mut self) -> Option<&mut String> {

@@ -223,3 +223,28 @@ fn every_preset_stands_on_its_documented_loads() {
     let hs20 = Vehicle::new(Preset::Hs20Rigid.params()).unwrap();
     assert_relative_eq!(hs20.params().weight() / KIP, 71.94, max_relative = 1e-3);
 }
+
+/// A vehicle known by its axles alone stands on its own axle loads (to 1e-6): a 2S3 with a
+/// tridem (three supports, statically indeterminate) and a two-axle truck.
+#[test]
+fn a_weighed_vehicle_stands_on_its_axle_loads() {
+    for (loads, spacings) in [
+        (
+            vec![60e3, 110e3, 80e3, 80e3, 80e3],
+            vec![3.2, 5.4, 1.2, 1.2],
+        ),
+        (vec![30e3, 70e3], vec![5.5]),
+    ] {
+        let table = vehicle_model::table::Table::weighed(&loads, &spacings, 1.8).unwrap();
+        let model = Vehicle::new(table.params(&|_| Err(String::new())).unwrap()).unwrap();
+        let axles = axle_loads(&model);
+        for (k, f) in loads.iter().enumerate() {
+            assert!(
+                (axles[k] / f - 1.0).abs() < 1e-6,
+                "axle {k}: {} vs {f}",
+                axles[k]
+            );
+        }
+    }
+    assert!(vehicle_model::table::Table::weighed(&[1e4; 6], &[3.0; 5], 1.8).is_err());
+}

@@ -105,6 +105,14 @@ pub trait VehicleTable: Clone + PartialEq + std::fmt::Debug + Default + 'static 
         Self::default()
     }
 
+    /// The table of a vehicle known by its axles alone (a weigh-in-motion record): axle
+    /// `loads` (N, from the front) `spacings` apart (m), every axle `track` wide; `None` when
+    /// this kind does not model such vehicles.
+    fn of_axles(loads: &[f64], spacings: &[f64], track: f64) -> Option<Result<Self, TableError>> {
+        let _ = (loads, spacings, track);
+        None
+    }
+
     /// The parameter file the table names, to be made relative to the study file's folder.
     fn parameter_file(&mut self) -> Option<&mut String> {
         None

@@ -139,7 +139,13 @@ pub(crate) fn bridge(config: &StudyConfig) -> Component {
 }
 
 /// A vehicle as instance `name` at the run's speed and position.
-fn truck(name: String, vehicle: &VehicleFacts, speed: f64, x0: f64, y0: f64) -> Component {
+pub(crate) fn truck(
+    name: String,
+    vehicle: &VehicleFacts,
+    speed: f64,
+    x0: f64,
+    y0: f64,
+) -> Component {
     let mut parameters = vehicle.parameters.clone();
     parameters.extend([
         ("speed".to_owned(), Value::Real(speed)),

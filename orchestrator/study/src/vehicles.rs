@@ -70,6 +70,18 @@ macro_rules! registry {
                     $(.or_else(|| <$table>::named(name).map(Vehicle::$kind)))*
             }
 
+            /// A vehicle known by its axles alone (a traffic record), as the first kind that
+            /// models such vehicles ([`VehicleTable::of_axles`]).
+            ///
+            /// # Errors
+            /// No kind does, or the kind's refusal.
+            pub fn of_axles(loads: &[f64], spacings: &[f64], track: f64) -> Result<Vehicle, StudyError> {
+                <$first_table>::of_axles(loads, spacings, track).map(|t| t.map(Vehicle::$first))
+                    $(.or_else(|| <$table>::of_axles(loads, spacings, track).map(|t| t.map(Vehicle::$kind))))*
+                    .ok_or_else(|| StudyError::invalid("vehicle", "axle loads", "no vehicle kind models a vehicle by its axles".into()))?
+                    .map_err(study_error)
+            }
+
             /// Each kind's example table (a template's).
             pub fn examples() -> Vec<Vehicle> {
                 vec![Vehicle::$first(<$first_table>::example()), $(Vehicle::$kind(<$table>::example()),)*]

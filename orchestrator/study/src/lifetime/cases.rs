@@ -1,5 +1,5 @@
-//! A loading event as a case of the study's plan: each of its vehicles a `vehicle` unit on its
-//! lane's road, entering the deck when the traffic says, wired to the deck as the study's own
+//! A loading event as a case of the study's plan: each of its vehicles the registry's vehicle
+//! of its axles ([`crate::Vehicle::of_axles`]) on its lane's road, entering the deck when the traffic says, wired to the deck as the study's own
 //! truck cases are (`crate::plan`), so `--plan`, `--run-case`, `--collect` and the Dask driver
 //! run it unchanged.
 //!
@@ -14,36 +14,19 @@ use traffic::events::Event;
 use traffic::{Direction, Vehicle};
 
 use super::config::TrafficConfig;
-use super::mapping::vehicle_params;
 use crate::config::{Coupling, StudyConfig, StudyError};
-use crate::plan::{CasePlan, Component, Value, Wiring, road_unit};
+use crate::plan::{CasePlan, Wiring, road_unit, truck};
 use crate::traffic::{DECK_SLOTS, Group, LANE_SEED_STRIDE};
 
-/// The vehicles of `event` as they run dynamically: opposing vehicles turned to travel
-/// towards +x when the vehicle unit does not take negative speeds (`opposing` false), each
-/// entering at x = 0 at its own time. The static effects the dynamic ones are compared with
-/// are those of this view.
-pub fn view(vehicles: &[Vehicle], event: &Event, opposing: bool) -> Vec<Vehicle> {
-    vehicles[event.vehicles.clone()]
-        .iter()
-        .map(|v| {
-            let mut v = v.clone();
-            if !opposing {
-                v.direction = Direction::Forward;
-            }
-            v
-        })
-        .collect()
+/// The registry's vehicle of traffic vehicle `v`, every axle `track` wide.
+fn vehicle(v: &Vehicle, track: f64) -> Result<crate::Vehicle, StudyError> {
+    crate::Vehicle::of_axles(&v.loads, &v.spacings, track)
 }
 
 /// Why an event cannot run as a co-simulation, if it cannot.
-pub fn unrunnable(view: &[Vehicle]) -> Option<String> {
-    if let Some(v) = view.iter().find(|v| v.loads.len() > vehicle::AXLES) {
-        return Some(format!(
-            "a vehicle of {} axles (the vehicle unit has at most {})",
-            v.loads.len(),
-            vehicle::AXLES
-        ));
+pub fn unrunnable(view: &[Vehicle], track: f64) -> Option<String> {
+    if let Some(e) = view.iter().find_map(|v| vehicle(v, track).err()) {
+        return Some(e.to_string());
     }
     let wheels: usize = view.iter().map(|v| 2 * v.loads.len()).sum();
     (wheels > DECK_SLOTS).then(|| format!("{wheels} wheels (the deck takes {DECK_SLOTS} loads)"))
@@ -75,7 +58,7 @@ pub fn event_case(
     margin: f64,
 ) -> Result<CasePlan, StudyError> {
     let name = format!("{}event{index:07}", config.bridge.kind().prefix());
-    if let Some(why) = unrunnable(view) {
+    if let Some(why) = unrunnable(view, traffic.track) {
         return Err(StudyError::Inconsistent {
             case: name,
             reason: why,
@@ -112,13 +95,15 @@ pub fn event_case(
             Direction::Forward => (-travelled, v.speed),
             Direction::Backward => (length + travelled, -v.speed),
         };
-        let p = vehicle_params(v, traffic.track, x0, lane.lateral_offset, speed)?;
-        let truck = Component {
-            name: Group::instance("truck", k),
-            fmu: "vehicle",
-            parameters: p.parameters().into_iter().map(Value::of).collect(),
-        };
-        wiring.vehicle(road, truck, 2 * v.loads.len());
+        let facts = vehicle(v, traffic.track)?.model()?;
+        let truck = truck(
+            Group::instance("truck", k),
+            &facts,
+            speed,
+            x0,
+            lane.lateral_offset,
+        );
+        wiring.vehicle(road, truck, facts.wheels());
     }
     let speed_mph = view[0].speed / us_customary::MPH;
     Ok(wiring.finish(config, name, speed_mph, Some(config.road.first_seed), stop))

@@ -5,8 +5,8 @@
 //! from the user's records), the loading events, every event's static effects at the monitor
 //! point and the sections by influence lines of the study's own deck ([`statics`]), block
 //! maxima and return levels ([`outcome`]). The events that matter run as co-simulations
-//! ([`selection`]): each is a case of the study's plan ([`cases`], the vehicles mapped onto
-//! the `vehicle` unit by [`mapping`]) with its SSD in `ssp/`, so `--plan`, `--run-case`,
+//! ([`selection`]): each is a case of the study's plan ([`cases`], each vehicle the registry's
+//! vehicle of its axles) with its SSD in `ssp/`, so `--plan`, `--run-case`,
 //! `--collect` and the Dask driver run it as they run any case, and [`collect`] rebuilds the
 //! static side (seeded, so the same) and reads the cases' records. [`files`] writes the tables,
 //! [`report`] the page.
@@ -14,7 +14,6 @@
 pub mod cases;
 pub mod config;
 pub mod files;
-pub mod mapping;
 pub mod outcome;
 pub mod report;
 pub mod selection;
@@ -45,8 +44,6 @@ struct Prepared {
     /// Each chosen event: its index, why, the static peaks of its vehicles as they run, and
     /// its case.
     chosen: Vec<(usize, Reason, Vec<traffic::static_effects::Peak>, CasePlan)>,
-    /// Whether opposing vehicles run as such (else turned, see [`cases::view`]).
-    opposing: bool,
 }
 
 fn traffic_of(config: &StudyConfig) -> Result<&TrafficConfig, StudyError> {
@@ -58,12 +55,11 @@ fn traffic_of(config: &StudyConfig) -> Result<&TrafficConfig, StudyError> {
 fn prepare(config: &StudyConfig) -> Result<Prepared, StudyError> {
     let traffic = traffic_of(config)?;
     let statics = statics::run(config, traffic)?;
-    let opposing = mapping::opposing_supported();
     let on = |e: &Event| &statics.vehicles[e.vehicles.clone()];
     let runnable: Vec<bool> = statics
         .events
         .iter()
-        .map(|e| cases::unrunnable(on(e)).is_none())
+        .map(|e| cases::unrunnable(on(e), traffic.track).is_none())
         .collect();
     let starts: Vec<f64> = statics.events.iter().map(|e| e.start).collect();
     let picks = selection::choose(
@@ -81,7 +77,7 @@ fn prepare(config: &StudyConfig) -> Result<Prepared, StudyError> {
             (
                 i,
                 r,
-                cases::view(&statics.vehicles, &statics.events[i], opposing),
+                statics.vehicles[statics.events[i].vehicles.clone()].to_vec(),
             )
         })
         .collect();
@@ -108,11 +104,7 @@ fn prepare(config: &StudyConfig) -> Result<Prepared, StudyError> {
         let case = cases::event_case(config, traffic, i + 1, e, &view, margin)?;
         chosen.push((i, reason, peaks, case));
     }
-    Ok(Prepared {
-        statics,
-        chosen,
-        opposing,
-    })
+    Ok(Prepared { statics, chosen })
 }
 
 fn write_plan(
@@ -345,7 +337,7 @@ fn finish(
             case_seconds
         ),
     ];
-    let mut notes = vec![
+    let notes = vec![
         "Fit: the GEV by maximum likelihood where the likelihood-ratio test rejects the Gumbel law at 5 %, the Gumbel law otherwise; 250 days of traffic a year (BTLS); 95 % intervals by the delta method.".to_owned(),
         format!(
             "The dynamic block maximum of a day is that of its co-simulated events, chosen by the static {}: for the other effects an approximation.",
@@ -353,9 +345,6 @@ fn finish(
         ),
         "2- and 3-axle trucks' axle-load shares are an assumption (docs/traffic.md); each truck runs as the vehicle unit standing level on its own axle loads, tandems and tridems load-equalized.".to_owned(),
     ];
-    if !p.opposing {
-        notes.push("The vehicle unit does not take negative speeds yet: opposing vehicles were co-simulated travelling towards +x (entering at x = 0 at their own times), and their dynamic ratios are against the static effects of that same arrangement; the static statistics have the true directions.".to_owned());
-    }
     let title = format!(
         "A year of traffic: {} events on the {}",
         s.events.len(),

@@ -26,8 +26,7 @@ pub struct Dynamic {
     pub case: String,
     /// Why it ran.
     pub reason: Reason,
-    /// The static peaks of the vehicles as they ran (opposing traffic turned when the units
-    /// cannot run it): what the dynamic peaks are divided by.
+    /// The static peaks of the vehicles as they ran: what the dynamic peaks are divided by.
     pub static_peaks: Vec<Peak>,
     /// Largest magnitude of each effect (w, M, V per point) over the run.
     pub peaks: Vec<f64>,

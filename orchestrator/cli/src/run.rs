@@ -12,7 +12,9 @@ use orchestrator::ssp;
 
 use crate::algorithm::AlgorithmArg;
 use crate::output::Output;
-use crate::signals::{self, Interruptible, Signals};
+use bridge_study::recorder::Stoppable;
+
+use crate::signals::{self, Signals};
 
 /// Arguments of `cosim run`.
 #[derive(clap::Args)]
@@ -167,7 +169,12 @@ pub(crate) fn main(args: Args) -> Result<ExitCode> {
     let signals = Signals::install()?;
     let mut csv = CsvRecorder::create(output.temporary_path())
         .with_context(|| format!("creating {}", output.temporary_path().display()))?;
-    let mut recorder = Interruptible::new(&mut csv, &signals);
+    let stop = || {
+        signals
+            .caught()
+            .map(|s| format!("interrupted by {}", signals::name(s)))
+    };
+    let mut recorder = Stoppable::new(&mut csv, &stop);
     let bar =
         (!args.no_progress && std::io::stderr().is_terminal() && steps >= 10_000).then(|| {
             let bar = indicatif::ProgressBar::new(steps);
@@ -190,7 +197,7 @@ pub(crate) fn main(args: Args) -> Result<ExitCode> {
     // Rows in the file: none means nothing is committed and --out is left as it was.
     let wrote_rows = recorder.last_time.is_some();
     // Stopped by a signal between two rows: mark them, keep them under the final name.
-    if let Some(signal) = recorder.stopped_by {
+    if let Some(signal) = recorder.stopped.as_ref().and(signals.caught()) {
         let signal_name = signals::name(signal);
         if !wrote_rows {
             eprintln!(
@@ -199,7 +206,7 @@ pub(crate) fn main(args: Args) -> Result<ExitCode> {
             );
             return Ok(ExitCode::from(signals::exit_code(signal)));
         }
-        recorder.mark_interrupted()?;
+        recorder.mark_stopped()?;
         drop(csv);
         commit(output, &args.out)?;
         eprintln!(

@@ -8,8 +8,8 @@
 //!
 //! The handlers (signal-hook: an async-signal-safe store into an atomic, no thread, all
 //! three signals; `ctrlc` covers SIGINT alone unless a feature is on, and runs a thread)
-//! only note the signal. [`Interruptible`] wraps the results recorder and refuses the next
-//! row once one arrived, which ends the master's loop through its ordinary error path: the
+//! only note the signal. `bridge_study::recorder::Stoppable` wraps the results recorder and
+//! refuses the next row once one arrived, which ends the master's loop through its ordinary error path: the
 //! rows written so far are whole, the caller adds the `# INCOMPLETE: interrupted by …`
 //! marker with the time of the last row, renames the file into place, and returns normally,
 //! so the temporary folders of the run (extracted `.ssp` and `.fmu` archives) are removed.
@@ -29,8 +29,6 @@ use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 
 use anyhow::{Context, Result};
-use fmi2_schema::DataType;
-use orchestrator::master::{RecordError, Recorder};
 use signal_hook::consts::{SIGHUP, SIGINT, SIGTERM, SIGXFSZ};
 
 /// The signals that stop a run.
@@ -84,67 +82,4 @@ pub(crate) fn name(signal: i32) -> &'static str {
 /// process killed by it.
 pub(crate) fn exit_code(signal: i32) -> u8 {
     (128 + signal) as u8
-}
-
-/// A recorder that refuses the next row once a stop signal arrived.
-pub(crate) struct Interruptible<'a, R: Recorder> {
-    inner: &'a mut R,
-    signals: &'a Signals,
-    /// Time of the last row written.
-    pub(crate) last_time: Option<f64>,
-    /// The signal that stopped the run.
-    pub(crate) stopped_by: Option<i32>,
-}
-
-impl<'a, R: Recorder> Interruptible<'a, R> {
-    pub(crate) fn new(inner: &'a mut R, signals: &'a Signals) -> Self {
-        Self {
-            inner,
-            signals,
-            last_time: None,
-            stopped_by: None,
-        }
-    }
-
-    /// After a run stopped by a signal: mark the results with it and the last row's time.
-    pub(crate) fn mark_interrupted(&mut self) -> Result<(), RecordError> {
-        match self.stopped_by {
-            Some(signal) => self.inner.incomplete(
-                &format!("interrupted by {}", name(signal)),
-                self.last_time.unwrap_or(f64::NAN),
-            ),
-            None => Ok(()),
-        }
-    }
-}
-
-impl<R: Recorder> Recorder for Interruptible<'_, R> {
-    fn start(&mut self, columns: &[String], types: &[DataType]) -> Result<(), RecordError> {
-        self.inner.start(columns, types)
-    }
-
-    fn row(&mut self, time: f64, values: &[f64]) -> Result<(), RecordError> {
-        if let Some(signal) = self.signals.caught() {
-            self.stopped_by = Some(signal);
-            return Err(RecordError::Refused(
-                format!("interrupted by {}", name(signal)).into(),
-            ));
-        }
-        self.inner.row(time, values)?;
-        self.last_time = Some(time);
-        Ok(())
-    }
-
-    // Forwarded explicitly: the trait's default would drop the String columns' text.
-    fn texts(&mut self, values: &[String]) -> Result<(), RecordError> {
-        self.inner.texts(values)
-    }
-
-    fn incomplete(&mut self, reason: &str, time: f64) -> Result<(), RecordError> {
-        self.inner.incomplete(reason, time)
-    }
-
-    fn finish(&mut self) -> Result<(), RecordError> {
-        self.inner.finish()
-    }
 }

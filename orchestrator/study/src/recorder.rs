@@ -1,5 +1,6 @@
 //! The study's recorder: reduces each case while it runs and keeps a decimated history of
-//! the few cases that are plotted.
+//! the few cases that are plotted; and [`Stoppable`], any recorder that a stop request
+//! (a cancelled study, a signal to `cosim run`) ends between two rows.
 
 use fmi2_schema::DataType;
 use orchestrator::master::{RecordError, Recorder};
@@ -111,5 +112,70 @@ impl Recorder for StudyRecorder<'_> {
 
     fn finish(&mut self) -> Result<(), RecordError> {
         Ok(())
+    }
+}
+
+/// A recorder that refuses the next row once `stop` gives a reason, which ends the run
+/// through the master's ordinary error path (instances freed, temporary folders removed).
+pub struct Stoppable<'a, R: Recorder> {
+    inner: &'a mut R,
+    stop: &'a dyn Fn() -> Option<String>,
+    /// Time of the last row written.
+    pub last_time: Option<f64>,
+    /// Why the run was stopped.
+    pub stopped: Option<String>,
+}
+
+impl<'a, R: Recorder> Stoppable<'a, R> {
+    /// `inner`, stopped when `stop` says why.
+    pub fn new(inner: &'a mut R, stop: &'a dyn Fn() -> Option<String>) -> Self {
+        Self {
+            inner,
+            stop,
+            last_time: None,
+            stopped: None,
+        }
+    }
+
+    /// After a stopped run: mark the results with why and the last row's time.
+    ///
+    /// # Errors
+    /// The inner recorder's.
+    pub fn mark_stopped(&mut self) -> Result<(), RecordError> {
+        match &self.stopped {
+            Some(reason) => self
+                .inner
+                .incomplete(reason, self.last_time.unwrap_or(f64::NAN)),
+            None => Ok(()),
+        }
+    }
+}
+
+impl<R: Recorder> Recorder for Stoppable<'_, R> {
+    fn start(&mut self, columns: &[String], types: &[DataType]) -> Result<(), RecordError> {
+        self.inner.start(columns, types)
+    }
+
+    fn row(&mut self, time: f64, values: &[f64]) -> Result<(), RecordError> {
+        if let Some(reason) = (self.stop)() {
+            self.stopped = Some(reason.clone());
+            return Err(RecordError::Refused(reason.into()));
+        }
+        self.inner.row(time, values)?;
+        self.last_time = Some(time);
+        Ok(())
+    }
+
+    // Forwarded explicitly: the trait's default would drop String columns' text.
+    fn texts(&mut self, values: &[String]) -> Result<(), RecordError> {
+        self.inner.texts(values)
+    }
+
+    fn incomplete(&mut self, reason: &str, time: f64) -> Result<(), RecordError> {
+        self.inner.incomplete(reason, time)
+    }
+
+    fn finish(&mut self) -> Result<(), RecordError> {
+        self.inner.finish()
     }
 }

@@ -22,10 +22,8 @@
 
 use std::path::{Path, PathBuf};
 
-use fmi2_schema::DataType;
 use orchestrator::master::{
     self, AlgorithmEntry, AlgorithmSettings, IterativeOptions, MasterError, Options, Record,
-    RecordError, Recorder,
 };
 use orchestrator::ssp::{self, ParameterStyle, SspError, System};
 use rayon::prelude::*;
@@ -35,7 +33,7 @@ use crate::plan::{CasePlan, Value, moving_load_case, peak_load_case, truck_case,
 use crate::record::{
     CaseEntry, CaseRecord, Dependency, ManifestPart, RECORD_FORMAT, RESOURCES, SSP_DIR,
 };
-use crate::recorder::StudyRecorder;
+use crate::recorder::{Stoppable, StudyRecorder};
 use crate::results::{CaseOutcome, RunInfo, SideStudy, StudyResults, TireDampingStudy, Trace};
 use crate::static_reference::{StaticReference, WheelLoads};
 use crate::{Coupling, StudyConfig, StudyError};
@@ -334,11 +332,13 @@ fn reduce(
         ..Options::default()
     };
     let mut recorder = StudyRecorder::new(plan, deck_span, keep_trace);
-    let mut cancellable = Cancellable {
-        inner: &mut recorder,
-        progress,
+    let stop = || {
+        progress
+            .cancelled()
+            .then(|| "the study was interrupted".to_owned())
     };
-    let run = master::run(system, &options, &mut cancellable, &mut |_, _| {});
+    let mut stoppable = Stoppable::new(&mut recorder, &stop);
+    let run = master::run(system, &options, &mut stoppable, &mut |_, _| {});
     if progress.cancelled() {
         return Err(RunError::Interrupted);
     }
@@ -378,39 +378,6 @@ fn simulate(
         metrics,
         trace,
     })
-}
-
-/// A recorder that refuses the next row once the study is cancelled, which ends the case
-/// through the master's ordinary error path (instances freed, temporary folders removed).
-struct Cancellable<'a, R: Recorder> {
-    inner: &'a mut R,
-    progress: &'a dyn Progress,
-}
-
-impl<R: Recorder> Recorder for Cancellable<'_, R> {
-    fn start(&mut self, columns: &[String], types: &[DataType]) -> Result<(), RecordError> {
-        self.inner.start(columns, types)
-    }
-
-    fn row(&mut self, time: f64, values: &[f64]) -> Result<(), RecordError> {
-        if self.progress.cancelled() {
-            return Err(RecordError::Refused("the study was interrupted".into()));
-        }
-        self.inner.row(time, values)
-    }
-
-    // Forwarded explicitly: the trait's default would drop String columns' text.
-    fn texts(&mut self, values: &[String]) -> Result<(), RecordError> {
-        self.inner.texts(values)
-    }
-
-    fn incomplete(&mut self, reason: &str, time: f64) -> Result<(), RecordError> {
-        self.inner.incomplete(reason, time)
-    }
-
-    fn finish(&mut self) -> Result<(), RecordError> {
-        self.inner.finish()
-    }
 }
 
 /// Run `jobs` on the pool; the first failure stops the study.

@@ -355,18 +355,18 @@ pub fn run_cases(
 /// local run does; `command_line` is the collecting command's, for the report.
 pub fn collect(dir: &Path, command_line: &str) -> Result<Outcome> {
     let manifest = record::read_manifest(dir).map_err(RunError::from)?;
+    let about = Provenance::now(format!(
+        "{command_line} (planned by: {})",
+        manifest.command_line
+    ));
     if manifest.parts.iter().any(|p| p.config.traffic.is_some()) {
-        return crate::lifetime::collect(dir, &manifest, command_line);
+        return crate::lifetime::collect(dir, &manifest.parts[0], &about);
     }
     let settings = plan_settings(dir, &manifest);
     let mut runs = Vec::new();
     for part in &manifest.parts {
         runs.push(runner::collect(&part.config, &settings, part)?);
     }
-    let about = Provenance::now(format!(
-        "{command_line} (planned by: {})",
-        manifest.command_line
-    ));
     write(runs, dir, &about)
 }
 

@@ -28,7 +28,7 @@ use traffic::static_effects::event_peaks;
 
 use crate::api::{ApiError, Outcome};
 use crate::plan::CasePlan;
-use crate::record::{self, Manifest, ManifestPart, RESOURCES, SSP_DIR};
+use crate::record::{self, ManifestPart, RESOURCES, SSP_DIR};
 use crate::report::Provenance;
 use crate::runner::{self, Progress, RunError, Settings};
 use crate::{StudyConfig, StudyError};
@@ -213,13 +213,8 @@ fn clear(out: &Path) -> Result<(), ApiError> {
     Ok(())
 }
 
-/// Build the files and the report of the traffic plan in `dir` from its records.
-pub fn collect(dir: &Path, manifest: &Manifest, command_line: &str) -> Result<Outcome, ApiError> {
-    let part = &manifest.parts[0];
-    let about = Provenance::now(format!(
-        "{command_line} (planned by: {})",
-        manifest.command_line
-    ));
+/// Build the files and the report of the traffic plan `part` in `dir` from its records.
+pub fn collect(dir: &Path, part: &ManifestPart, about: &Provenance) -> Result<Outcome, ApiError> {
     let p = prepare(&part.config)?;
     let planned: Vec<&str> = p.chosen.iter().map(|c| c.3.name.as_str()).collect();
     let listed: Vec<&str> = part.cases.iter().map(|c| c.id.as_str()).collect();
@@ -229,7 +224,7 @@ pub fn collect(dir: &Path, manifest: &Manifest, command_line: &str) -> Result<Ou
             planned: planned.join(" "),
         }));
     }
-    finish(&part.config, dir, p, &about)
+    finish(&part.config, dir, p, about)
 }
 
 /// Read the records of `part`'s cases, write the files and the report.

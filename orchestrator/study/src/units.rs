@@ -61,75 +61,39 @@ impl Shown {
 }
 
 impl UnitSystem {
+    /// The unit `si` (name, size) in SI, `us` in US customary units.
+    fn pick(self, si: (&'static str, f64), us: (&'static str, f64)) -> Shown {
+        let (unit, size) = match self {
+            UnitSystem::Si => si,
+            UnitSystem::Us => us,
+        };
+        Shown { unit, size }
+    }
+
     /// Deflections in tables and plots: mm or in.
     pub fn deflection(self) -> Shown {
-        match self {
-            UnitSystem::Si => Shown {
-                unit: "mm",
-                size: 1e-3,
-            },
-            UnitSystem::Us => Shown {
-                unit: "in",
-                size: INCH,
-            },
-        }
+        self.pick(("mm", 1e-3), ("in", INCH))
     }
 
     /// Forces: kN or kip.
     pub fn force(self) -> Shown {
-        match self {
-            UnitSystem::Si => Shown {
-                unit: "kN",
-                size: 1e3,
-            },
-            UnitSystem::Us => Shown {
-                unit: "kip",
-                size: KIP,
-            },
-        }
+        self.pick(("kN", 1e3), ("kip", KIP))
     }
 
     /// Moments: kN·m or kip·ft.
     pub fn moment(self) -> Shown {
-        match self {
-            UnitSystem::Si => Shown {
-                unit: "kN·m",
-                size: 1e3,
-            },
-            UnitSystem::Us => Shown {
-                unit: "kip·ft",
-                size: KIP * FOOT,
-            },
-        }
+        self.pick(("kN·m", 1e3), ("kip·ft", KIP * FOOT))
     }
 
     /// Spans and positions: m or ft.
     pub fn length(self) -> Shown {
-        match self {
-            UnitSystem::Si => Shown {
-                unit: "m",
-                size: 1.0,
-            },
-            UnitSystem::Us => Shown {
-                unit: "ft",
-                size: FOOT,
-            },
-        }
+        self.pick(("m", 1.0), ("ft", FOOT))
     }
 
     /// Speeds: km/h or mph. The study keeps speeds in mph, so this `size` is in mph (1 km/h
     /// is 0.621 mph), not in m/s.
     pub fn speed(self) -> Shown {
-        match self {
-            UnitSystem::Si => Shown {
-                unit: "km/h",
-                size: 1000.0 / 3600.0 / MPH,
-            },
-            UnitSystem::Us => Shown {
-                unit: "mph",
-                size: 1.0,
-            },
-        }
+        self.pick(("km/h", 1000.0 / 3600.0 / MPH), ("mph", 1.0))
     }
 
     /// A speed (mph) in this system's unit as the tables print it, without the unit: its own
@@ -146,30 +110,12 @@ impl UnitSystem {
 
     /// Dampings (a tire's, a suspension's): kN·s/m or lbf·s/in.
     pub fn damping(self) -> Shown {
-        match self {
-            UnitSystem::Si => Shown {
-                unit: "kN·s/m",
-                size: 1e3,
-            },
-            UnitSystem::Us => Shown {
-                unit: "lbf·s/in",
-                size: LBF / INCH,
-            },
-        }
+        self.pick(("kN·s/m", 1e3), ("lbf·s/in", LBF / INCH))
     }
 
     /// Mass per area of a deck: kg/m² or lb/ft².
     pub fn area_mass(self) -> Shown {
-        match self {
-            UnitSystem::Si => Shown {
-                unit: "kg/m²",
-                size: 1.0,
-            },
-            UnitSystem::Us => Shown {
-                unit: "lb/ft²",
-                size: LBF / G / (FOOT * FOOT),
-            },
-        }
+        self.pick(("kg/m²", 1.0), ("lb/ft²", LBF / G / (FOOT * FOOT)))
     }
 
     /// Decimals that show a deflection to about a thousandth of a millimetre: 3 for mm, 4
@@ -183,35 +129,17 @@ impl UnitSystem {
 
     /// The CSV files' deflections: m (SI base unit, as the FMI variables) or in.
     pub fn csv_deflection(self) -> Shown {
-        match self {
-            UnitSystem::Si => Shown {
-                unit: "m",
-                size: 1.0,
-            },
-            UnitSystem::Us => self.deflection(),
-        }
+        self.pick(("m", 1.0), ("in", INCH))
     }
 
     /// The CSV files' forces: N or kip.
     pub fn csv_force(self) -> Shown {
-        match self {
-            UnitSystem::Si => Shown {
-                unit: "N",
-                size: 1.0,
-            },
-            UnitSystem::Us => self.force(),
-        }
+        self.pick(("N", 1.0), ("kip", KIP))
     }
 
     /// The CSV files' moments: N·m or kip·ft.
     pub fn csv_moment(self) -> Shown {
-        match self {
-            UnitSystem::Si => Shown {
-                unit: "N·m",
-                size: 1.0,
-            },
-            UnitSystem::Us => self.moment(),
-        }
+        self.pick(("N·m", 1.0), ("kip·ft", KIP * FOOT))
     }
 }
 

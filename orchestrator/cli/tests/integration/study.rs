@@ -1,12 +1,9 @@
 //! `cosim study` end to end on a reduced case set, and its refusals.
 
-use std::process::Command;
-
-use super::support::{packaged_fmu, run_study, study_in, target_dir};
-
-fn cosim() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_cosim"))
-}
+use super::support::{
+    ONE_CASE, cosim, exited, interrupt, packaged_fmu, refused_study, run_study, study_in,
+    succeeded, target_dir,
+};
 
 #[test]
 fn a_reduced_study_writes_the_whole_report() {
@@ -130,21 +127,8 @@ fn assert_summary(summary: &str) {
 /// `cosim study ARGS` exits with `code` and names the problem on stderr; with exit 2 (an
 /// option checked up front) nothing is written, not even the output folder.
 fn assert_refused_with(code: i32, args: &[&str], needle: &str) {
-    let dir = tempfile::tempdir().unwrap();
-    let out = dir.path().join("out");
-    let done = cosim()
-        .arg("study")
-        .args(args)
-        .arg("--out")
-        .arg(&out)
-        .output()
-        .unwrap();
-    let stderr = String::from_utf8_lossy(&done.stderr);
-    assert_eq!(done.status.code(), Some(code), "{args:?}: {stderr}");
+    let stderr = refused_study(code, args);
     assert!(stderr.contains(needle), "{args:?}: {stderr}");
-    if code == 2 {
-        assert!(!out.exists(), "{args:?} wrote {}", out.display());
-    }
 }
 
 fn assert_refused(args: &[&str], needle: &str) {
@@ -373,11 +357,7 @@ fn one_way_deck_response_is_the_plate_model_under_the_recorded_loads() {
         .arg(target_dir().join("fmu"))
         .output()
         .unwrap();
-    assert!(
-        done.status.success(),
-        "{}",
-        String::from_utf8_lossy(&done.stderr)
-    );
+    succeeded(&done);
     let system = ssp::read(&out.path().join("ssp/one-way_70mph_seed1.ssd")).unwrap();
     let bridge = &system.components[system.component("bridge").unwrap()];
     let real = |name: &str| match bridge.parameters.iter().find(|p| p.0 == name).map(|p| &p.1) {
@@ -491,22 +471,23 @@ fn a_reduced_study_on_both_bridges_sets_plate_and_fe_side_by_side() {
 #[test]
 fn a_t_beam_mesh_off_the_members_is_refused_naming_the_option() {
     let out = tempfile::tempdir().unwrap();
-    let done = cosim()
-        .args([
-            "study",
-            "--bridge",
-            "fe",
-            "--set",
-            "bridge.kind=fe",
-            "--set",
-            "bridge.nx=24",
-        ])
-        .arg("--out")
-        .arg(out.path())
-        .output()
-        .unwrap();
-    assert_eq!(done.status.code(), Some(2));
-    let stderr = String::from_utf8_lossy(&done.stderr);
+    let stderr = exited(
+        &cosim()
+            .args([
+                "study",
+                "--bridge",
+                "fe",
+                "--set",
+                "bridge.kind=fe",
+                "--set",
+                "bridge.nx=24",
+            ])
+            .arg("--out")
+            .arg(out.path())
+            .output()
+            .unwrap(),
+        2,
+    );
     assert!(
         stderr.contains("bridge.nx = 24: must be a multiple of 10"),
         "{stderr}"
@@ -515,18 +496,8 @@ fn a_t_beam_mesh_off_the_members_is_refused_naming_the_option() {
 
 #[test]
 fn ssp_archives_are_written_beside_the_ssds_only_when_asked_and_hold_the_same_case() {
-    let (out, _) = run_study(&[
-        "--speeds",
-        "60",
-        "--realizations",
-        "1",
-        "--couplings",
-        "two-way",
-        "--approach",
-        "10",
-        "--no-side-studies",
-        "--ssp-archives",
-    ]);
+    let archives = ["--approach", "10", "--no-side-studies", "--ssp-archives"];
+    let (out, _) = run_study(&[&ONE_CASE[..], &archives].concat());
     let ssp = out.path().join("ssp");
     for case in ["two-way_60mph_seed1", "crawl_5mph"] {
         let shared = orchestrator::ssp::read(&ssp.join(format!("{case}.ssd"))).unwrap();
@@ -581,14 +552,8 @@ fn an_interrupted_study_stops_its_cases_and_leaves_no_report() {
             );
             std::thread::sleep(std::time::Duration::from_millis(20));
         }
-        let killed = Command::new("kill")
-            .args([signal, &child.id().to_string()])
-            .status()
-            .unwrap();
-        assert!(killed.success());
-        let output = child.wait_with_output().unwrap();
-        let stderr = String::from_utf8_lossy(&output.stderr);
-        assert_eq!(output.status.code(), Some(code), "{signal}: {stderr}");
+        let output = interrupt(child, signal);
+        let stderr = exited(&output, code);
         let name = format!("SIG{}", &signal[1..]);
         assert!(
             stderr.contains(&format!("interrupted by {name}")) && stderr.contains("no report"),

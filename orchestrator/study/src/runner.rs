@@ -22,10 +22,8 @@
 
 use std::path::{Path, PathBuf};
 
-use fmi2_schema::DataType;
 use orchestrator::master::{
     self, AlgorithmEntry, AlgorithmSettings, IterativeOptions, MasterError, Options, Record,
-    RecordError, Recorder,
 };
 use orchestrator::ssp::{self, ParameterStyle, SspError, System};
 use rayon::prelude::*;
@@ -35,7 +33,7 @@ use crate::plan::{CasePlan, Value, moving_load_case, peak_load_case, truck_case,
 use crate::record::{
     CaseEntry, CaseRecord, Dependency, ManifestPart, RECORD_FORMAT, RESOURCES, SSP_DIR,
 };
-use crate::recorder::StudyRecorder;
+use crate::recorder::{Stoppable, StudyRecorder};
 use crate::results::{CaseOutcome, RunInfo, SideStudy, StudyResults, TireDampingStudy, Trace};
 use crate::static_reference::{StaticReference, WheelLoads};
 use crate::{Coupling, StudyConfig, StudyError};
@@ -334,11 +332,13 @@ fn reduce(
         ..Options::default()
     };
     let mut recorder = StudyRecorder::new(plan, deck_span, keep_trace);
-    let mut cancellable = Cancellable {
-        inner: &mut recorder,
-        progress,
+    let stop = || {
+        progress
+            .cancelled()
+            .then(|| "the study was interrupted".to_owned())
     };
-    let run = master::run(system, &options, &mut cancellable, &mut |_, _| {});
+    let mut stoppable = Stoppable::new(&mut recorder, &stop);
+    let run = master::run(system, &options, &mut stoppable, &mut |_, _| {});
     if progress.cancelled() {
         return Err(RunError::Interrupted);
     }
@@ -378,39 +378,6 @@ fn simulate(
         metrics,
         trace,
     })
-}
-
-/// A recorder that refuses the next row once the study is cancelled, which ends the case
-/// through the master's ordinary error path (instances freed, temporary folders removed).
-struct Cancellable<'a, R: Recorder> {
-    inner: &'a mut R,
-    progress: &'a dyn Progress,
-}
-
-impl<R: Recorder> Recorder for Cancellable<'_, R> {
-    fn start(&mut self, columns: &[String], types: &[DataType]) -> Result<(), RecordError> {
-        self.inner.start(columns, types)
-    }
-
-    fn row(&mut self, time: f64, values: &[f64]) -> Result<(), RecordError> {
-        if self.progress.cancelled() {
-            return Err(RecordError::Refused("the study was interrupted".into()));
-        }
-        self.inner.row(time, values)
-    }
-
-    // Forwarded explicitly: the trait's default would drop String columns' text.
-    fn texts(&mut self, values: &[String]) -> Result<(), RecordError> {
-        self.inner.texts(values)
-    }
-
-    fn incomplete(&mut self, reason: &str, time: f64) -> Result<(), RecordError> {
-        self.inner.incomplete(reason, time)
-    }
-
-    fn finish(&mut self) -> Result<(), RecordError> {
-        self.inner.finish()
-    }
 }
 
 /// Run `jobs` on the pool; the first failure stops the study.
@@ -589,6 +556,7 @@ fn plan_study(config: &StudyConfig) -> Result<StudyPlan> {
     loads.extend(sides.iter().map(|(_, l)| l));
     let facts = config.bridge.facts(&loads, &config.effect_points())?;
     let static_reference = facts.references[0];
+    let first_seed = config.road.first_seed;
     let job = |plan, keep_trace, kind| Job {
         plan,
         deck_span: config.length(),
@@ -614,7 +582,6 @@ fn plan_study(config: &StudyConfig) -> Result<StudyPlan> {
     let mut side_studies = Vec::new();
     let mut sensitivity = None;
     let mut tire_damping = None;
-    let first_seed = config.road.first_seed;
     if config.side_studies {
         for (k, ((title, loads), r)) in sides.iter().zip(&facts.references[1..]).enumerate() {
             side_studies.push(SideStudy {
@@ -887,11 +854,6 @@ fn kind_name(kind: JobKind) -> String {
     }
 }
 
-/// The manifest entry of a case, its SSD in `ssp/`.
-fn entry_of(plan: &CasePlan, kind: JobKind, history: bool) -> CaseEntry {
-    case_entry(plan, kind_name(kind), history)
-}
-
 /// The manifest entry of a case of kind `kind` (as the manifest names it), its SSD in `ssp/`.
 pub(crate) fn case_entry(plan: &CasePlan, kind: String, history: bool) -> CaseEntry {
     CaseEntry {
@@ -914,7 +876,7 @@ pub(crate) fn case_entry(plan: &CasePlan, kind: String, history: bool) -> CaseEn
 fn part_of(config: &StudyConfig, jobs: &[Job]) -> Result<ManifestPart> {
     let mut cases: Vec<CaseEntry> = jobs
         .iter()
-        .map(|j| entry_of(&j.plan, j.kind, j.keep_trace))
+        .map(|j| case_entry(&j.plan, kind_name(j.kind), j.keep_trace))
         .collect();
     if config.couplings.contains(&Coupling::PeakLoad) {
         // A peak-load case's name, stop time and records do not depend on its forces: plan it
@@ -927,7 +889,7 @@ fn part_of(config: &StudyConfig, jobs: &[Job]) -> Result<ManifestPart> {
         {
             let seed = job.plan.seed.unwrap_or(0);
             let plan = peak_load_case(config, job.plan.speed_mph, seed, &axle_loads)?;
-            let mut entry = entry_of(&plan, JobKind::Truck, false);
+            let mut entry = case_entry(&plan, kind_name(JobKind::Truck), false);
             entry.depends_on = Some(Dependency {
                 case: job.plan.name.clone(),
                 takes: "peak_axle_tire".into(),
@@ -956,16 +918,25 @@ pub fn plan(config: &StudyConfig, settings: &Settings) -> Result<ManifestPart> {
         write_ssp: true,
         ..settings.clone()
     };
-    let _open = check_units(config, &settings)?;
     let plan = plan_study(config)?;
-    let pool = pool(&settings)?;
-    pool.install(|| {
-        plan.jobs.par_iter().try_for_each(|job| {
-            let system = system_of(&job.plan, &settings.fmu_dir)?;
-            write_case_files(&system, &job.plan.name, &settings)
-        })
-    })?;
+    let cases = plan.jobs.iter().map(|j| &j.plan).collect();
+    write_plan(config, &settings, cases)?;
     part_of(config, &plan.jobs)
+}
+
+/// Write the SSD of each of `cases` (and the units once) into `ssp/` of `settings.out`.
+pub(crate) fn write_plan(
+    config: &StudyConfig,
+    settings: &Settings,
+    cases: Vec<&CasePlan>,
+) -> Result<()> {
+    let _open = check_units(config, settings)?;
+    pool(settings)?.install(|| {
+        cases.par_iter().try_for_each(|plan| {
+            let system = system_of(plan, &settings.fmu_dir)?;
+            write_case_files(&system, &plan.name, settings)
+        })
+    })
 }
 
 /// Run the case `entry` of the plan in the folder `settings.out` (of the manifest part

@@ -70,6 +70,18 @@ macro_rules! registry {
                     $(.or_else(|| <$table>::named(name).map(Vehicle::$kind)))*
             }
 
+            /// A vehicle known by its axles alone (a traffic record), as the first kind that
+            /// models such vehicles ([`VehicleTable::of_axles`]).
+            ///
+            /// # Errors
+            /// No kind does, or the kind's refusal.
+            pub fn of_axles(loads: &[f64], spacings: &[f64], track: f64) -> Result<Vehicle, StudyError> {
+                <$first_table>::of_axles(loads, spacings, track).map(|t| t.map(Vehicle::$first))
+                    $(.or_else(|| <$table>::of_axles(loads, spacings, track).map(|t| t.map(Vehicle::$kind))))*
+                    .ok_or_else(|| StudyError::invalid("vehicle", "axle loads", "no vehicle kind models a vehicle by its axles".into()))?
+                    .map_err(study_error)
+            }
+
             /// Each kind's example table (a template's).
             pub fn examples() -> Vec<Vehicle> {
                 vec![Vehicle::$first(<$first_table>::example()), $(Vehicle::$kind(<$table>::example()),)*]
@@ -303,6 +315,24 @@ mod tests {
             .unwrap();
         assert_eq!(mine.loads, half.loads);
         assert_eq!(mine.parameters, half.parameters);
+    }
+
+    #[test]
+    fn every_kind_of_the_registry_reads_back_and_stands_on_its_weight() {
+        for example in Vehicle::examples() {
+            let table = toml::Value::try_from(&example).unwrap();
+            let text = format!("{table:?}");
+            assert_eq!(Vehicle::deserialize(table).unwrap(), example, "{text}");
+            let facts = example.model().unwrap();
+            let total: f64 = facts.loads.forces.iter().sum();
+            assert!(
+                total > 0.0 && facts.wheels() == 2 * facts.axle_names.len(),
+                "{text}"
+            );
+            assert_eq!(facts.c_tire.len(), facts.wheels());
+            let (other, _) = example.tire_damping_counterpart().unwrap();
+            assert_ne!(other.model().unwrap().c_tire, facts.c_tire, "{text}");
+        }
     }
 
     #[test]

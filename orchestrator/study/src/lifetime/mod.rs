@@ -5,8 +5,8 @@
 //! from the user's records), the loading events, every event's static effects at the monitor
 //! point and the sections by influence lines of the study's own deck ([`statics`]), block
 //! maxima and return levels ([`outcome`]). The events that matter run as co-simulations
-//! ([`selection`]): each is a case of the study's plan ([`cases`], the vehicles mapped onto
-//! the `vehicle` unit by [`mapping`]) with its SSD in `ssp/`, so `--plan`, `--run-case`,
+//! ([`selection`]): each is a case of the study's plan ([`cases`], each vehicle the registry's
+//! vehicle of its axles) with its SSD in `ssp/`, so `--plan`, `--run-case`,
 //! `--collect` and the Dask driver run it as they run any case, and [`collect`] rebuilds the
 //! static side (seeded, so the same) and reads the cases' records. [`files`] writes the tables,
 //! [`report`] the page.
@@ -14,7 +14,6 @@
 pub mod cases;
 pub mod config;
 pub mod files;
-pub mod mapping;
 pub mod outcome;
 pub mod report;
 pub mod selection;
@@ -29,7 +28,7 @@ use traffic::static_effects::event_peaks;
 
 use crate::api::{ApiError, Outcome};
 use crate::plan::CasePlan;
-use crate::record::{self, Manifest, ManifestPart, RESOURCES, SSP_DIR};
+use crate::record::{self, ManifestPart, RESOURCES, SSP_DIR};
 use crate::report::Provenance;
 use crate::runner::{self, Progress, RunError, Settings};
 use crate::{StudyConfig, StudyError};
@@ -45,8 +44,6 @@ struct Prepared {
     /// Each chosen event: its index, why, the static peaks of its vehicles as they run, and
     /// its case.
     chosen: Vec<(usize, Reason, Vec<traffic::static_effects::Peak>, CasePlan)>,
-    /// Whether opposing vehicles run as such (else turned, see [`cases::view`]).
-    opposing: bool,
 }
 
 fn traffic_of(config: &StudyConfig) -> Result<&TrafficConfig, StudyError> {
@@ -58,12 +55,11 @@ fn traffic_of(config: &StudyConfig) -> Result<&TrafficConfig, StudyError> {
 fn prepare(config: &StudyConfig) -> Result<Prepared, StudyError> {
     let traffic = traffic_of(config)?;
     let statics = statics::run(config, traffic)?;
-    let opposing = mapping::opposing_supported();
     let on = |e: &Event| &statics.vehicles[e.vehicles.clone()];
     let runnable: Vec<bool> = statics
         .events
         .iter()
-        .map(|e| cases::unrunnable(on(e)).is_none())
+        .map(|e| cases::unrunnable(on(e), traffic.track).is_none())
         .collect();
     let starts: Vec<f64> = statics.events.iter().map(|e| e.start).collect();
     let picks = selection::choose(
@@ -81,7 +77,7 @@ fn prepare(config: &StudyConfig) -> Result<Prepared, StudyError> {
             (
                 i,
                 r,
-                cases::view(&statics.vehicles, &statics.events[i], opposing),
+                statics.vehicles[statics.events[i].vehicles.clone()].to_vec(),
             )
         })
         .collect();
@@ -108,11 +104,7 @@ fn prepare(config: &StudyConfig) -> Result<Prepared, StudyError> {
         let case = cases::event_case(config, traffic, i + 1, e, &view, margin)?;
         chosen.push((i, reason, peaks, case));
     }
-    Ok(Prepared {
-        statics,
-        chosen,
-        opposing,
-    })
+    Ok(Prepared { statics, chosen })
 }
 
 fn write_plan(
@@ -124,12 +116,7 @@ fn write_plan(
         write_ssp: true,
         ..settings.clone()
     };
-    let _open = runner::check_units(config, &settings)?;
-    let fmu_dir = settings.out.join(SSP_DIR).join(RESOURCES);
-    for (_, _, _, case) in &p.chosen {
-        let system = runner::system_of(case, &fmu_dir)?;
-        runner::write_case_files(&system, &case.name, &settings)?;
-    }
+    runner::write_plan(config, &settings, p.chosen.iter().map(|c| &c.3).collect())?;
     Ok(ManifestPart {
         config: config.clone(),
         deck_span: config.length(),
@@ -200,14 +187,7 @@ pub fn run(
             })
         })?;
     }
-    let manifest = Manifest {
-        format: record::MANIFEST_FORMAT.into(),
-        version: env!("CARGO_PKG_VERSION").into(),
-        command_line: about.command_line.clone(),
-        iterative: settings.iterative,
-        input_derivatives: settings.input_derivatives,
-        parts: vec![part],
-    };
+    let manifest = crate::api::manifest_of(about, settings, vec![part]);
     record::write_manifest(out, &manifest).map_err(RunError::from)?;
     finish(config, out, p, about)
 }
@@ -233,13 +213,8 @@ fn clear(out: &Path) -> Result<(), ApiError> {
     Ok(())
 }
 
-/// Build the files and the report of the traffic plan in `dir` from its records.
-pub fn collect(dir: &Path, manifest: &Manifest, command_line: &str) -> Result<Outcome, ApiError> {
-    let part = &manifest.parts[0];
-    let about = Provenance::now(format!(
-        "{command_line} (planned by: {})",
-        manifest.command_line
-    ));
+/// Build the files and the report of the traffic plan `part` in `dir` from its records.
+pub fn collect(dir: &Path, part: &ManifestPart, about: &Provenance) -> Result<Outcome, ApiError> {
     let p = prepare(&part.config)?;
     let planned: Vec<&str> = p.chosen.iter().map(|c| c.3.name.as_str()).collect();
     let listed: Vec<&str> = part.cases.iter().map(|c| c.id.as_str()).collect();
@@ -249,7 +224,7 @@ pub fn collect(dir: &Path, manifest: &Manifest, command_line: &str) -> Result<Ou
             planned: planned.join(" "),
         }));
     }
-    finish(&part.config, dir, p, &about)
+    finish(&part.config, dir, p, about)
 }
 
 /// Read the records of `part`'s cases, write the files and the report.
@@ -365,7 +340,7 @@ fn finish(
             case_seconds
         ),
     ];
-    let mut notes = vec![
+    let notes = vec![
         "Fit: the GEV by maximum likelihood where the likelihood-ratio test rejects the Gumbel law at 5 %, the Gumbel law otherwise; 250 days of traffic a year (BTLS); 95 % intervals by the delta method.".to_owned(),
         format!(
             "The dynamic block maximum of a day is that of its co-simulated events, chosen by the static {}: for the other effects an approximation.",
@@ -373,9 +348,6 @@ fn finish(
         ),
         "2- and 3-axle trucks' axle-load shares are an assumption (docs/traffic.md); each truck runs as the vehicle unit standing level on its own axle loads, tandems and tridems load-equalized.".to_owned(),
     ];
-    if !p.opposing {
-        notes.push("The vehicle unit does not take negative speeds yet: opposing vehicles were co-simulated travelling towards +x (entering at x = 0 at their own times), and their dynamic ratios are against the static effects of that same arrangement; the static statistics have the true directions.".to_owned());
-    }
     let title = format!(
         "A year of traffic: {} events on the {}",
         s.events.len(),

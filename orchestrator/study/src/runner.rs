@@ -506,13 +506,13 @@ fn share_units(config: &StudyConfig, settings: &Settings) -> Result<()> {
 fn tire_damping_counterpart(config: &StudyConfig) -> Result<(StudyConfig, String)> {
     let mut other = config.clone();
     if config.vehicles.is_empty() {
-        let (vehicle, words) = config.vehicle.tire_damping_counterpart()?;
+        let (vehicle, words) = config.vehicle.tire_damping_counterpart(config.units)?;
         other.vehicle = vehicle;
         return Ok((other, words));
     }
     let mut words = String::new();
     for (k, placed) in other.vehicles.iter_mut().enumerate() {
-        let (vehicle, text) = placed.vehicle.tire_damping_counterpart()?;
+        let (vehicle, text) = placed.vehicle.tire_damping_counterpart(config.units)?;
         placed.vehicle = vehicle;
         if k == 0 {
             words = text;
@@ -625,10 +625,13 @@ fn plan_study(config: &StudyConfig) -> Result<StudyPlan> {
                 jobs.push(job(plan, false, JobKind::TireDamping));
             }
         }
+        let damping = config.units.damping();
         let study = match vehicle.tire_damping() {
-            Some(0.0) if vehicle.is_seed_truck => "undamped tires (0 N·s/m, the seed's)".to_owned(),
-            Some(0.0) => "undamped tires (0 N·s/m)".to_owned(),
-            Some(c) => format!("{c} N·s/m per wheel"),
+            Some(0.0) if vehicle.is_seed_truck => {
+                format!("undamped tires (0 {}, the seed's)", damping.unit)
+            }
+            Some(0.0) => format!("undamped tires (0 {})", damping.unit),
+            Some(c) => format!("{} per wheel", damping.text(c, 2)),
             None => "the tire damping given per wheel".to_owned(),
         };
         tire_damping = Some((study, words));

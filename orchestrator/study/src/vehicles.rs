@@ -19,6 +19,7 @@ use vehicle_api::{TableError, VehicleModel, VehicleTable};
 use crate::config::StudyError;
 use crate::plan::Value;
 use crate::static_reference::WheelLoads;
+use crate::units::UnitSystem;
 
 pub use truck_model::table::{Friction, Hs20, Joint};
 pub use vehicle::table::Table as VehicleUnit;
@@ -259,13 +260,18 @@ impl Vehicle {
     /// The vehicle the tire-damping side study compares with, and its damping in words:
     /// undamped tires when this one damps them; otherwise [`TIRE_DAMPING_RATIO`] of critical
     /// on each tire (`c = 2ζ√(k_t·m_a/2)`, the tire spring on its half of the axle mass).
-    pub fn tire_damping_counterpart(&self) -> Result<(Vehicle, String), StudyError> {
+    /// The words give dampings in `units`.
+    pub fn tire_damping_counterpart(
+        &self,
+        units: UnitSystem,
+    ) -> Result<(Vehicle, String), StudyError> {
         let model = self.model()?;
+        let shown = units.damping();
         if model.c_tire.iter().any(|&c| c != 0.0) {
             let zero = vec![0.0; model.wheels()];
             return Ok((
                 self.with_tire_damping(&zero),
-                "undamped tires (0 N·s/m)".to_owned(),
+                format!("undamped tires (0 {})", shown.unit),
             ));
         }
         let values: Vec<f64> = model
@@ -279,10 +285,10 @@ impl Vehicle {
         Ok((
             self.with_tire_damping(&values),
             format!(
-                "{:.0} % of critical on each tire ({:.2} to {:.2} kN·s/m per wheel)",
+                "{:.0} % of critical on each tire ({:.2} to {} per wheel)",
                 100.0 * TIRE_DAMPING_RATIO,
-                lo / 1e3,
-                hi / 1e3
+                shown.of(lo),
+                shown.text(hi, 2)
             ),
         ))
     }
@@ -291,6 +297,7 @@ impl Vehicle {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use us_customary::{INCH, LBF};
 
     #[test]
     fn a_preset_stands_on_its_weight_and_a_file_runs_like_it() {
@@ -330,9 +337,31 @@ mod tests {
                 "{text}"
             );
             assert_eq!(facts.c_tire.len(), facts.wheels());
-            let (other, _) = example.tire_damping_counterpart().unwrap();
+            let (other, _) = example.tire_damping_counterpart(UnitSystem::Us).unwrap();
             assert_ne!(other.model().unwrap().c_tire, facts.c_tire, "{text}");
         }
+    }
+
+    #[test]
+    fn the_tire_damping_words_are_in_the_units_asked_for() {
+        let seed = Vehicle::default();
+        let (_, si) = seed.tire_damping_counterpart(UnitSystem::Si).unwrap();
+        let (_, us) = seed.tire_damping_counterpart(UnitSystem::Us).unwrap();
+        assert!(si.ends_with(" kN·s/m per wheel)"), "{si}");
+        assert!(
+            us.ends_with(" lbf·s/in per wheel)") && !us.contains("kN"),
+            "{us}"
+        );
+        // The same dampings: the upper one in lbf·s/in is the SI one over 0.1751 kN·s/m.
+        let upper = |words: &str| -> f64 {
+            let number = words.rsplit(" to ").next().unwrap();
+            number.split(' ').next().unwrap().parse().unwrap()
+        };
+        let ratio = upper(&si) * 1e3 / upper(&us);
+        assert!(
+            (ratio - LBF / INCH).abs() < 0.01 * LBF / INCH,
+            "{si} / {us}"
+        );
     }
 
     #[test]

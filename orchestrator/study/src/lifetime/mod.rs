@@ -292,21 +292,14 @@ fn finish(
         report::ratios(&dynamic, govern, &names[govern], unit, scale),
     ];
     let mut svgs = Vec::new();
-    for (fig, file) in figures
-        .iter()
-        .zip(["return_levels.svg", "dynamic_ratios.svg"])
-    {
-        let svg = fig.svg();
-        let path = dir.join(file);
-        let png_path = path.with_extension("png");
-        std::fs::write(&path, &svg).map_err(|cause| ApiError::Io { path, cause })?;
-        // The same picture as PNG beside it (crate::chart::Figure::png).
-        let path = png_path;
-        let png = fig.png().map_err(|e| ApiError::Io {
-            path: path.clone(),
-            cause: std::io::Error::other(e),
-        })?;
-        std::fs::write(&path, png).map_err(|cause| ApiError::Io { path, cause })?;
+    for (fig, name) in figures.iter().zip(["return_levels", "dynamic_ratios"]) {
+        let svg =
+            crate::report::write_figure(dir, name, fig, &mut Vec::new()).map_err(|cause| {
+                ApiError::Report {
+                    dir: dir.to_owned(),
+                    cause,
+                }
+            })?;
         svgs.push(svg);
     }
     let trucks = s.vehicles.len();

@@ -195,6 +195,25 @@ pub(crate) fn write_file(path: &Path, bytes: impl AsRef<[u8]>) -> Result<PathBuf
     Ok(path.to_owned())
 }
 
+/// Write `figure` as `name.svg` and, beside it, `name.png` (the same picture) into `out_dir`,
+/// adding both paths to `written`; the SVG text back, for the page.
+pub(crate) fn write_figure(
+    out_dir: &Path,
+    name: &str,
+    figure: &crate::chart::Figure,
+    written: &mut Vec<PathBuf>,
+) -> Result<String, ReportError> {
+    let svg = figure.svg();
+    written.push(write_file(&out_dir.join(format!("{name}.svg")), &svg)?);
+    let path = out_dir.join(format!("{name}.png"));
+    let png = figure.png().map_err(|message| ReportError::Png {
+        path: path.clone(),
+        message,
+    })?;
+    written.push(write_file(&path, png)?);
+    Ok(svg)
+}
+
 /// Write every report file into `out_dir` (which must exist).
 pub fn write_report(
     results: &StudyResults,
@@ -205,14 +224,7 @@ pub fn write_report(
     // Every plot as SVG (in the page too) and, beside it, as PNG: the same picture.
     let mut svgs = Vec::new();
     for (name, figure) in plots::draw_all(results)? {
-        let svg = figure.svg();
-        all.push(write_file(&out_dir.join(format!("{name}.svg")), &svg)?);
-        let path = out_dir.join(format!("{name}.png"));
-        let png = figure.png().map_err(|message| ReportError::Png {
-            path: path.clone(),
-            message,
-        })?;
-        all.push(write_file(&path, png)?);
+        let svg = write_figure(out_dir, name, &figure, &mut all)?;
         svgs.push((name, svg));
     }
     let html = write_file(
